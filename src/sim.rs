@@ -14,7 +14,7 @@ use crate::dynamics::{
     BaseMotion, Coupling, CouplingMode, DynamicsWorkspace, JointReaction, ReducedDynamics,
     bushing_forces, joint_reactions, rnea, semi_implicit_euler,
 };
-use crate::fatigue::{FatigueModel, MuscleFatigue};
+use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
 use crate::load_sharing::{LoadSharing, Settings as LoadSharingSettings};
 use crate::model::{Model, pilot};
 use crate::muscle::hill::{ForceBounds, HillMuscle, hill_muscles};
@@ -448,7 +448,8 @@ struct Pipeline {
     hill: Vec<HillMuscle>,
     bounds: Vec<ForceBounds>,
     sharing: LoadSharing,
-    fatigue_model: FatigueModel,
+    /// The fatigue model, with its propagators over the internal step.
+    fatigue_model: FixedStepFatigue,
     fatigue: Vec<MuscleFatigue>,
     pd: PdController,
     /// Reduced indices of the coordinates the muscles span (rows of the load-sharing problem).
@@ -662,9 +663,10 @@ impl Simulator {
             .problem_mut()
             .fatigue_rate
             .fill(params.fatigue.fatigue_rate);
-        let fatigue_model =
-            FatigueModel::from_settings(&params.fatigue).map_err(|e| model_err("fatigue", e))?;
-        let fatigue = vec![MuscleFatigue::rested(&fatigue_model); n_muscles];
+        let fatigue_model = FatigueModel::from_settings(&params.fatigue)
+            .and_then(|m| FixedStepFatigue::new(m, params.internal_step))
+            .map_err(|e| model_err("fatigue", e))?;
+        let fatigue = vec![MuscleFatigue::rested(fatigue_model.model()); n_muscles];
 
         let joint = |name: &str| {
             model
@@ -1123,11 +1125,14 @@ impl Pipeline {
             out.muscle_force[m] = f;
             out.muscle_activation[m] = a;
             state.activation[m] = a;
-            if dt > 0.0 {
-                self.fatigue[m]
-                    .step(&self.fatigue_model, a, dt)
-                    .map_err(|x| format!("fatigue of {}: {x}", model.muscles[m].name))?;
-            }
+            let stepped = if dt == self.fatigue_model.step() {
+                self.fatigue[m].step_fixed(&self.fatigue_model, a)
+            } else if dt > 0.0 {
+                self.fatigue[m].step(self.fatigue_model.model(), a, dt)
+            } else {
+                Ok(())
+            };
+            stepped.map_err(|x| format!("fatigue of {}: {x}", model.muscles[m].name))?;
             out.muscle_active[m] = self.fatigue[m].active();
             out.muscle_fatigued[m] = self.fatigue[m].fatigued();
         }

@@ -2,7 +2,8 @@
 //! agreement of the exact step with many small RK4 steps.
 
 use aviator_neck::fatigue::{
-    FatigueModel, FibreSplit, Integrator, Liu, MuscleFatigue, RestRule, ThreeCc, ThreeCcr, ZhouZa,
+    FatigueModel, FibreSplit, FixedStepFatigue, Integrator, Liu, MuscleFatigue, RestRule, ThreeCc,
+    ThreeCcr, ZhouZa,
 };
 use proptest::prelude::*;
 
@@ -143,6 +144,26 @@ proptest! {
         }
         prop_assert!((one.active() - many.active()).abs() < 1e-9);
         prop_assert!((one.fatigued() - many.fatigued()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fixed_step_tables_give_the_plain_exact_step_bit_for_bit(
+        m in model(),
+        h in prop_oneof![Just(1e-3), 1e-4..0.5f64],
+        prof in prop::collection::vec((prop_oneof![Just(0.0), Just(1.0), 0.0..=1.0f64], 1usize..400), 1..12),
+    ) {
+        // Every regime (exhausted too: long holds at 1) and both rest states (holds at 0) are
+        // met; the fixed-step tables must stand for exactly the flows they replace.
+        let fixed = FixedStepFatigue::new(m, h).unwrap();
+        let mut plain = MuscleFatigue::rested(&m);
+        let mut tabled = plain;
+        for (tl, n) in prof {
+            for _ in 0..n {
+                plain.step(&m, tl, h).unwrap();
+                tabled.step_fixed(&fixed, tl).unwrap();
+                prop_assert_eq!(plain, tabled);
+            }
+        }
     }
 
     #[test]

@@ -81,29 +81,69 @@ impl Affine2 {
 
     /// The state reached from `x` after time `t` ≥ 0 [s], exactly (to round-off). Requires
     /// `a[0][1] == 0`.
+    #[inline]
     pub fn flow(&self, x: [f64; 2], t: f64) -> [f64; 2] {
+        if t <= 0.0 {
+            return x;
+        }
+        self.propagator(t).apply(x, self.b)
+    }
+
+    /// The flow over time `t` > 0 [s] as coefficients that depend on A and t only, so a step
+    /// of a fixed length can reuse them for any constant term b and state.
+    pub fn propagator(&self, t: f64) -> AffinePropagator2 {
         debug_assert!(
             self.a[0][1] == 0.0,
             "only lower-triangular systems are supported"
         );
-        if t <= 0.0 {
-            return x;
-        }
-        self.flow_lower_triangular(x, t)
-    }
-
-    /// A = [[a, 0], [c, d]]: x₁ decouples; every term is a product of non-negative factors
-    /// when x, b and c are non-negative.
-    fn flow_lower_triangular(&self, x: [f64; 2], t: f64) -> [f64; 2] {
         let (a, c, d) = (self.a[0][0], self.a[1][0], self.a[1][1]);
-        let [b1, b2] = self.b;
         let (za, zd) = (a * t, d * t);
-        let x1 = x[0] * za.exp() + b1 * t * phi1(za);
-        let x2 = x[1] * zd.exp()
-            + c * x[0] * t * exp_dd1(za, zd)
-            + c * b1 * t * t * exp_dd2(za, zd, 0.0)
-            + b2 * t * phi1(zd);
-        [x1, x2]
+        AffinePropagator2 {
+            decay_1: za.exp(),
+            gain_1: t * phi1(za),
+            decay_2: zd.exp(),
+            gain_2: t * phi1(zd),
+            coupling: c * t * exp_dd1(za, zd),
+            coupling_gain: c * t * t * exp_dd2(za, zd, 0.0),
+        }
+    }
+}
+
+/// The exact flow of x' = A·x + b with A = [[a, 0], [c, d]] over one time t, written as
+///
+/// ```text
+/// x₁(t) = x₁·e^(at) + b₁·t·φ₁(at)
+/// x₂(t) = x₂·e^(dt) + x₁·c·t·E₁(at, dt) + b₁·c·t²·E₂(at, dt, 0) + b₂·t·φ₁(dt)
+/// ```
+///
+/// Every coefficient is non-negative when c is, so non-negative data give non-negative states.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct AffinePropagator2 {
+    /// e^(at) [1]
+    decay_1: f64,
+    /// t·φ₁(at) [s]
+    gain_1: f64,
+    /// e^(dt) [1]
+    decay_2: f64,
+    /// t·φ₁(dt) [s]
+    gain_2: f64,
+    /// c·t·E₁(at, dt) [1]
+    coupling: f64,
+    /// c·t²·E₂(at, dt, 0) [s]
+    coupling_gain: f64,
+}
+
+impl AffinePropagator2 {
+    /// x(t) from x(0) = `x` under the constant term `b` [1/s].
+    #[inline]
+    pub fn apply(&self, x: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+        [
+            x[0] * self.decay_1 + b[0] * self.gain_1,
+            x[1] * self.decay_2
+                + x[0] * self.coupling
+                + b[0] * self.coupling_gain
+                + b[1] * self.gain_2,
+        ]
     }
 }
 

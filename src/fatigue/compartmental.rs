@@ -15,7 +15,8 @@ pub(crate) struct Compartmental3 {
     pub k: [[f64; 3]; 3],
 }
 
-type M3 = [[f64; 3]; 3];
+/// A 3×3 matrix, row-major.
+pub(crate) type M3 = [[f64; 3]; 3];
 
 fn mul(p: &M3, q: &M3) -> M3 {
     let mut r = [[0.0; 3]; 3];
@@ -41,10 +42,20 @@ impl Compartmental3 {
 
     /// The state reached from `y` after `t` ≥ 0 [s]; the largest compartment is then set to one
     /// minus the other two, so the sum is 1 to round-off and nothing drifts from step to step.
+    #[inline]
     pub fn flow(&self, y: [f64; 3], t: f64) -> [f64; 3] {
+        match self.propagator(t) {
+            Some(e) => apply(&e, y),
+            None => y,
+        }
+    }
+
+    /// e^(tK), column-stochastic, for a step of `t` [s]; `None` when it is the identity
+    /// (t ≤ 0 or no flow at all).
+    pub fn propagator(&self, t: f64) -> Option<M3> {
         let lambda = (0..3).map(|i| -self.k[i][i]).fold(0.0, f64::max);
         if t <= 0.0 || lambda <= 0.0 {
-            return y;
+            return None;
         }
         let mut squarings = 0i32;
         let mut h = t;
@@ -91,12 +102,18 @@ impl Compartmental3 {
             e = mul(&e, &e);
             normalize_columns(&mut e);
         }
-        let mut out = [0.0; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = e[i][0] * y[0] + e[i][1] * y[1] + e[i][2] * y[2];
-        }
-        close_sum(out)
+        Some(e)
     }
+}
+
+/// e·y, with the largest compartment closed to one minus the others.
+#[inline]
+pub(crate) fn apply(e: &M3, y: [f64; 3]) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = e[i][0] * y[0] + e[i][1] * y[1] + e[i][2] * y[2];
+    }
+    close_sum(out)
 }
 
 /// Scales each column of a non-negative matrix to sum 1.

@@ -8,7 +8,7 @@
 //! stability limit, no overshoot, and MA + MR + MF = 1 by construction.
 
 use super::compartments::Compartments;
-use super::three_cc::{Regime, RegimeDynamics, Xia};
+use super::three_cc::{Regime, RegimeDynamics, RegimePropagator, Xia};
 
 /// Most regime pieces in one step; a trajectory crosses at most a few boundaries per step
 /// with a frozen target, so this bound is only a guard against tangential grazing.
@@ -75,12 +75,76 @@ fn boundaries(regime: Regime, tl: f64) -> ([Boundary; 2], usize) {
 
 /// Advances `x` by `dt` [s] under `law` with target `tl` [1] held, exactly.
 pub(crate) fn step_xia(law: &Xia, x: Compartments, tl: f64, dt: f64) -> Compartments {
+    step_pieces(law, None, x, tl, dt)
+}
+
+/// [`step_xia`] over the step length of `fixed`: the same numbers, with the propagators of the
+/// regime the step starts in taken from the table.
+pub(crate) fn step_xia_fixed(fixed: &XiaFixedStep, x: Compartments, tl: f64) -> Compartments {
+    step_pieces(&fixed.law, Some(fixed), x, tl, fixed.h)
+}
+
+/// A law's regime propagators over one step length, computed once. At 1 kHz nearly every step
+/// stays in the regime it starts in, and such a step then costs a few multiplications instead
+/// of the exponentials and their divided differences.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct XiaFixedStep {
+    law: Xia,
+    h: f64,
+    /// Indexed by [`regime_index`], then by whether the rest multiplier applies.
+    propagators: [[RegimePropagator; 2]; 3],
+}
+
+impl XiaFixedStep {
+    /// The table of `law` for steps of `h` > 0 [s].
+    pub fn new(law: Xia, h: f64) -> Self {
+        debug_assert!(h > 0.0 && h.is_finite());
+        let at = |regime, resting| law.dynamics_at(regime, 0.0, resting).propagator(h);
+        let row = |regime| [at(regime, false), at(regime, true)];
+        XiaFixedStep {
+            law,
+            h,
+            propagators: [
+                row(Regime::Tracking),
+                row(Regime::Exhausted),
+                row(Regime::Relaxing),
+            ],
+        }
+    }
+}
+
+#[inline]
+fn regime_index(regime: Regime) -> usize {
+    match regime {
+        Regime::Tracking => 0,
+        Regime::Exhausted => 1,
+        Regime::Relaxing => 2,
+    }
+}
+
+/// The exact step, regime piece by regime piece; the first piece spans the whole step, and
+/// with `fixed` its flow comes from the table.
+fn step_pieces(
+    law: &Xia,
+    fixed: Option<&XiaFixedStep>,
+    x: Compartments,
+    tl: f64,
+    dt: f64,
+) -> Compartments {
     let mut y = x.values();
     let mut regime = Xia::regime(y[0], y[2], tl);
     let mut left = dt;
+    let mut whole_step = fixed;
     for _ in 0..MAX_PIECES {
-        let sys = law.dynamics(regime, tl);
-        let end = sys.flow(y, left);
+        let resting = law.resting(regime, tl);
+        let sys = law.dynamics_at(regime, tl, resting);
+        let end = match whole_step.take() {
+            Some(f) => {
+                let p = &f.propagators[regime_index(regime)][usize::from(resting)];
+                sys.flow_with(p, y, left)
+            }
+            None => sys.flow(y, left),
+        };
         match first_exit(&sys, regime, tl, y, end, left) {
             None => return Compartments::raw3(end),
             Some((t_cross, next)) => {
@@ -110,16 +174,19 @@ fn first_exit(
     h: f64,
 ) -> Option<(f64, Option<Regime>)> {
     let (bounds, n) = boundaries(regime, tl);
+    // The rates at both ends serve every boundary's slope test.
+    let (rate_0, rate_h) = (sys.rate(y0), sys.rate(end));
+    let slope = |b: &Boundary, d: [f64; 2]| b.w[0] * d[0] + b.w[1] * d[1];
     let mut best: Option<(f64, Option<Regime>)> = None;
     for b in bounds.iter().take(n) {
         let g0 = b.g(y0);
-        let hit = if g0 < 0.0 && b.dg(sys, y0) <= 0.0 {
+        let hit = if g0 < 0.0 && slope(b, rate_0) <= 0.0 {
             // Outside already (round-off at a boundary) and moving out: switch now.
             Some(0.0)
         } else if b.g(end) < 0.0 {
             // Inside at 0, outside at h: g has at most one extremum, so one crossing.
             Some(root(sys, b, y0, 0.0, h))
-        } else if b.dg(sys, y0) < 0.0 && b.dg(sys, end) > 0.0 {
+        } else if slope(b, rate_0) < 0.0 && slope(b, rate_h) > 0.0 {
             // Inside at both ends but dipping in between: look at the minimum.
             let t_min = root_of_derivative(sys, b, y0, h);
             if b.g(sys.flow(y0, t_min)) < 0.0 {

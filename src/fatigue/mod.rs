@@ -9,8 +9,9 @@
 //! * **Liu et al. 2002**, brain-effort driven ([`Liu`]);
 //! * **fibre types** A and B with their own compartments (Michaud et al. 2023, [`FibreSplit`]).
 //!
-//! The core steps one [`MuscleFatigue`] per muscle with [`MuscleFatigue::step`] (exact for any
-//! step, allocation-free) and reads [`MuscleFatigue::capacity`] into F_max (Michaud eq. 21).
+//! The core steps one [`MuscleFatigue`] per muscle with [`MuscleFatigue::step_fixed`] (exact
+//! for any step, allocation-free; [`FixedStepFatigue`] holds the propagators of its step
+//! length) and reads [`MuscleFatigue::capacity`] into F_max (Michaud eq. 21).
 //! Two compartments are integrated and the third follows from MA + MR + MF = 1 (see
 //! [`Compartments`]). States are never clipped.
 //!
@@ -26,6 +27,7 @@ mod error;
 mod euler;
 mod exact_step;
 mod fibre;
+mod fixed_step;
 mod integrator;
 mod liu;
 mod model;
@@ -40,6 +42,7 @@ mod zhou;
 pub use compartments::{Compartments, SUM_TOLERANCE};
 pub use error::FatigueError;
 pub use fibre::{DECAY_SHARE_B, FibreSplit};
+pub use fixed_step::FixedStepFatigue;
 pub use integrator::Integrator;
 pub use liu::Liu;
 pub use model::FatigueModel;

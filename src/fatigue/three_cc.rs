@@ -14,8 +14,8 @@
 //! R_r = r·R while resting and R otherwise (3CCr); `r = 1` is 3CC. Michaud et al. 2023 eq. 18
 //! prints `dMa/dt = C − R·Ma`, a non-conservative typo (FATIGUE.md §1.6); `C − F·MA` is used.
 
-use super::affine::Affine2;
-use super::compartmental::Compartmental3;
+use super::affine::{Affine2, AffinePropagator2};
+use super::compartmental::{Compartmental3, M3, apply};
 use super::error::{FatigueError, check_range};
 
 /// Largest accepted fatigue or recovery rate [1/s].
@@ -193,14 +193,19 @@ impl Xia {
         }
     }
 
+    /// Whether the rest multiplier applies in this regime under this target.
+    #[inline]
+    pub fn resting(&self, regime: Regime, tl: f64) -> bool {
+        match self.rest_rule {
+            RestRule::TlZero { threshold } => tl <= threshold,
+            RestRule::MaGeTl => regime == Regime::Relaxing,
+        }
+    }
+
     /// Recovery rate in force for this regime and target [1/s].
     #[inline]
     pub fn recovery(&self, regime: Regime, tl: f64) -> f64 {
-        let resting = match self.rest_rule {
-            RestRule::TlZero { threshold } => tl <= threshold,
-            RestRule::MaGeTl => regime == Regime::Relaxing,
-        };
-        if resting {
+        if self.resting(regime, tl) {
             self.recovery_rest
         } else {
             self.recovery_load
@@ -214,8 +219,19 @@ impl Xia {
     /// compartmental system in (MA, MR, MF).
     #[inline]
     pub fn dynamics(&self, regime: Regime, tl: f64) -> RegimeDynamics {
+        self.dynamics_at(regime, tl, self.resting(regime, tl))
+    }
+
+    /// [`Xia::dynamics`] with the rest state given: the matrix depends on (regime, resting)
+    /// only, the target enters the constant term.
+    #[inline]
+    pub fn dynamics_at(&self, regime: Regime, tl: f64, resting: bool) -> RegimeDynamics {
         let f = self.fatigue;
-        let rr = self.recovery(regime, tl);
+        let rr = if resting {
+            self.recovery_rest
+        } else {
+            self.recovery_load
+        };
         let gain = match regime {
             Regime::Tracking => self.develop,
             Regime::Relaxing => self.relax,
@@ -231,6 +247,15 @@ impl Xia {
             b: [gain * tl, 0.0],
         })
     }
+}
+
+/// A regime's flow over one fixed time, independent of the target ([`RegimeDynamics::propagator`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum RegimePropagator {
+    /// Coefficients of the affine flow.
+    Triangular(AffinePropagator2),
+    /// e^(tK), or `None` for the identity.
+    Cycle(Option<M3>),
 }
 
 /// The dynamics of one regime, integrated exactly by [`RegimeDynamics::flow`].
@@ -252,6 +277,33 @@ impl RegimeDynamics {
                 [ma, 1.0 - ma - mf, mf]
             }
             RegimeDynamics::Cycle(sys) => sys.flow(y, t),
+        }
+    }
+
+    /// The flow over a fixed time `t` > 0 [s] as coefficients of the matrix alone, for
+    /// [`RegimeDynamics::flow_with`].
+    pub fn propagator(&self, t: f64) -> RegimePropagator {
+        match self {
+            RegimeDynamics::Triangular(sys) => RegimePropagator::Triangular(sys.propagator(t)),
+            RegimeDynamics::Cycle(sys) => RegimePropagator::Cycle(sys.propagator(t)),
+        }
+    }
+
+    /// State (MA, MR, MF) after the time `t` [s] of `p` from `y`: the same numbers as
+    /// [`RegimeDynamics::flow`], when `p` is this regime's propagator for `t`.
+    #[inline]
+    pub fn flow_with(&self, p: &RegimePropagator, y: [f64; 3], t: f64) -> [f64; 3] {
+        match (self, p) {
+            (RegimeDynamics::Triangular(sys), RegimePropagator::Triangular(p)) => {
+                let [ma, mf] = p.apply([y[0], y[2]], sys.b);
+                [ma, 1.0 - ma - mf, mf]
+            }
+            (RegimeDynamics::Cycle(_), RegimePropagator::Cycle(Some(e))) => apply(e, y),
+            (RegimeDynamics::Cycle(_), RegimePropagator::Cycle(None)) => y,
+            _ => {
+                debug_assert!(false, "propagator of another regime");
+                self.flow(y, t)
+            }
         }
     }
 
