@@ -439,6 +439,11 @@ pub const POSTURE_UNMET_FRACTION: f64 = 0.05;
 /// ... plus this absolute allowance for round-off and near-zero requirements [N·m].
 pub const POSTURE_UNMET_ALLOWANCE: f64 = 0.05;
 
+/// Largest torque-balance residual of the load sharing, relative to the largest required
+/// generalized force (at least 1 N·m), that counts as round-off (≈ 450 ε: a sum of 72 products
+/// and a subtraction), so forward dynamics returns the PD accelerations unchanged.
+const ROUND_OFF_RESIDUAL: f64 = 1e-13;
+
 /// Everything derived from the model, sized once; the stages of the step pipeline run on it.
 #[derive(Debug)]
 struct Pipeline {
@@ -450,6 +455,8 @@ struct Pipeline {
     sharing: LoadSharing,
     /// The fatigue model, with its propagators over the internal step.
     fatigue_model: FixedStepFatigue,
+    /// [`ROUND_OFF_RESIDUAL`]; tests set it negative to force the full forward dynamics.
+    round_off_residual: f64,
     fatigue: Vec<MuscleFatigue>,
     pd: PdController,
     /// Reduced indices of the coordinates the muscles span (rows of the load-sharing problem).
@@ -694,6 +701,7 @@ impl Simulator {
             bounds: vec![ForceBounds::default(); n_muscles],
             sharing,
             fatigue_model,
+            round_off_residual: ROUND_OFF_RESIDUAL,
             fatigue,
             pd: PdController::new(params.kp, params.kd),
             muscle_coords,
@@ -1140,25 +1148,38 @@ impl Pipeline {
 
         // 7. Forward dynamics with the applied forces. The inverse dynamics of stage 3 already
         // holds the velocity, base-motion and bushing terms: the accelerations are the PD ones
-        // plus M_r⁻¹ times what the actuators supply beyond the requirement (the reserves close
-        // the gap, so this is the load-sharing residual; the same as a full forward dynamics).
+        // plus M_r⁻¹ times what the actuators supply beyond the requirement (the load-sharing
+        // residual; the same as a full forward dynamics). The fast solver's reserves are
+        // r = τ − R·F, so that residual is round-off and M_r⁻¹ of it is below the round-off of
+        // q̈ itself: the mass matrix is factored only when the actuators miss the requirement
+        // by more (Clarabel's reserves meet the equality only to its tolerance).
+        let mut scale: f64 = 1.0;
+        let mut missed: f64 = 0.0;
         for (res, (a, r)) in self
             .residual_red
             .iter_mut()
             .zip(self.tau_applied_red.iter().zip(&self.tau_required_red))
         {
             *res = a - r;
+            scale = scale.max(r.abs());
+            missed = missed.max(res.abs());
         }
-        self.reduced
-            .forward_dynamics_from_inverse(
-                model,
-                &self.q,
-                &self.qdd_des_red,
-                &self.residual_red,
-                &mut self.dws,
-                &mut self.qdd_red,
-            )
-            .map_err(at("forward dynamics"))?;
+        let qdd_full = if missed <= self.round_off_residual * scale {
+            self.qdd_red.copy_from_slice(&self.qdd_des_red);
+            &self.qdd
+        } else {
+            self.reduced
+                .forward_dynamics_from_inverse(
+                    model,
+                    &self.q,
+                    &self.qdd_des_red,
+                    &self.residual_red,
+                    &mut self.dws,
+                    &mut self.qdd_red,
+                )
+                .map_err(at("forward dynamics"))?;
+            &self.reduced.qdd_full
+        };
         clock.lap(5);
 
         // 8. Joint reactions with every force element applied to the bodies, as OpenSim's
@@ -1167,7 +1188,6 @@ impl Pipeline {
         self.paths
             .add_muscle_wrenches(solution.force.as_slice(), &mut self.wrench)
             .map_err(at("joint reactions"))?;
-        let qdd_full = &self.reduced.qdd_full;
         joint_reactions(
             model,
             &self.q,
@@ -1340,5 +1360,67 @@ mod enum_code_tests {
         assert_eq!(PosturePreset::from_code(3), None);
         assert_eq!(Criterion::from_code(4), None);
         assert_eq!(FatigueModelKind::from_code(i32::MAX), None);
+    }
+}
+
+#[cfg(test)]
+mod forward_dynamics_tests {
+    use super::*;
+    use crate::fmi::test_support::neck_model;
+
+    /// Turning from look-ahead towards check-6 at 7.5 G while the aircraft rolls (the reserves
+    /// grow large as the head turns): the PD accelerations that stand for the forward dynamics
+    /// when the torque balance is round-off agree with the full forward dynamics to round-off,
+    /// along a 0.3 s run.
+    #[test]
+    fn round_off_residual_shortcut_equals_the_full_forward_dynamics() {
+        let check_6 = pilot::posture_targets(PosturePreset::Check6);
+        for target in [PostureTarget::default(), check_6] {
+            let params = Parameters {
+                posture: PosturePreset::Custom,
+                ..Parameters::default()
+            };
+            let mut inputs = Inputs::default();
+            inputs.load_factor.z = -7.5;
+            inputs.angular_velocity.x = 0.5;
+            inputs.angular_acceleration.x = 2.0;
+            inputs.posture = target;
+            let mut fast = Simulator::new(neck_model(), params, 0.0).unwrap();
+            let mut full = Simulator::new(neck_model(), params, 0.0).unwrap();
+            full.pipe.round_off_residual = -1.0;
+            // Start from the other posture, so the neck moves.
+            let mut start = inputs;
+            start.posture = if target == check_6 {
+                PostureTarget::default()
+            } else {
+                check_6
+            };
+            fast.set_inputs(start).unwrap();
+            full.set_inputs(start).unwrap();
+            fast.advance(1e-3).unwrap();
+            full.advance(1e-3).unwrap();
+            fast.set_inputs(inputs).unwrap();
+            full.set_inputs(inputs).unwrap();
+            for _ in 0..300 {
+                fast.advance(1e-3).unwrap();
+                full.advance(1e-3).unwrap();
+            }
+            let (a, b) = (fast.state(), full.state());
+            for (x, y) in a.q.iter().zip(&b.q).chain(a.qd.iter().zip(&b.qd)) {
+                assert!(
+                    (x - y).abs() <= 1e-10 * (1.0 + y.abs()),
+                    "{target:?}: {x} vs {y}"
+                );
+            }
+            let (fa, fb) = (&fast.outputs().level_force, &full.outputs().level_force);
+            for (x, y) in fa.iter().zip(fb) {
+                assert!(
+                    (x - y).norm() <= 1e-8 * (1.0 + y.norm()),
+                    "{target:?}: {x} vs {y}"
+                );
+            }
+            let moved: f64 = a.qd.iter().map(|v| v.abs()).sum();
+            assert!(moved > 1e-2, "the neck is at rest: Σ|q̇| = {moved}");
+        }
     }
 }

@@ -45,6 +45,7 @@ fn other_step_lengths_are_split_evenly_and_end_on_time() {
     b.advance(0.0105 * (1.0 + 1e-6)).unwrap();
     assert_eq!(a.state().steps, 11);
     assert_eq!(a.state().time, 0.0105);
-    // A real difference in length is a (small) difference in the result.
-    assert_ne!(a.state().qd, b.state().qd);
+    // A real difference in length is a (small) difference in the result. (The neck holds its
+    // posture exactly here, so the muscles' fatigue is what moves.)
+    assert_ne!(a.state().fatigue, b.state().fatigue);
 }
