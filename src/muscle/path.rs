@@ -68,19 +68,124 @@ struct PointModel {
 }
 
 /// The coupling as the paths need it.
+///
+/// A body's Jacobian column `J_b,r` differs from its parent's only below a joint that moves with
+/// reduced coordinate r, and is structurally zero until the first such joint. So each distinct
+/// column is computed once (an *entry*, from its parent's entry plus the joint's terms) and each
+/// body lists only its columns that can be nonzero, with the entry that holds them: the
+/// per-step work and the moment-arm sums skip the zeros instead of multiplying by them.
 #[derive(Debug, Clone)]
 struct ReducedMap {
     n_reduced: usize,
     /// Full index of each reduced coordinate (q̇_r is read from q̇_full there).
     independent: Vec<usize>,
-    /// Per joint, (dof, reduced column, C entry).
-    joint_columns: Vec<Vec<(usize, usize, f64)>>,
     /// Per full coordinate, (reduced column, C entry).
     coordinate_columns: Vec<Vec<(usize, f64)>>,
-    /// Body Jacobians J[b · n_reduced + r], ground coordinates.
-    body_jacobian: Vec<SpatialMotion>,
-    /// Whether body b moves with some reduced coordinate.
-    body_moves: Vec<bool>,
+    /// Distinct Jacobian columns, ground coordinates [rad or m per unit q_r], in tree order.
+    entries: Vec<SpatialMotion>,
+    /// How each entry is computed, in `entries` order (parents first).
+    updates: Vec<EntryUpdate>,
+    /// (dof of the update's joint, C entry) of every update, flat; the terms of one column keep
+    /// the coupling's order, so the sums round as a dense `J_parent + Σ S C` would.
+    terms: Vec<(usize, f64)>,
+    /// Per body, its (reduced column, entry) pairs in ascending column order, flat.
+    body_columns: Vec<(usize, usize)>,
+    /// Start of each body's pairs in `body_columns` (one more than bodies).
+    body_columns_start: Vec<usize>,
+}
+
+/// `entries[entry] = entries[from] (or 0) + Σ S_d v` over `terms[terms]`, S of `joint`.
+#[derive(Debug, Clone)]
+struct EntryUpdate {
+    entry: usize,
+    from: Option<usize>,
+    joint: usize,
+    terms: std::ops::Range<usize>,
+}
+
+impl ReducedMap {
+    fn new(dws: &DynamicsWorkspace, cp: &Coupling, nc: usize) -> Self {
+        let nb = dws.n_bodies();
+        let nr = cp.n_reduced();
+        let mut joint_columns = vec![Vec::new(); dws.joints.len()];
+        let mut coordinate_columns = vec![Vec::new(); nc];
+        for &(i, r, v) in &cp.entries {
+            let (j, d) = dws.coordinate_dof[i];
+            joint_columns[j].push((d, r, v));
+            coordinate_columns[i].push((r, v));
+        }
+        // Entry of each (body, column), None while the column is structurally zero.
+        let mut column_entry: Vec<Vec<Option<usize>>> = vec![vec![None; nr]; nb];
+        let mut updates = Vec::new();
+        let mut terms = Vec::new();
+        for (j, joint) in dws.joints.iter().enumerate() {
+            let (p, c) = (joint.parent, joint.child);
+            column_entry[c] = column_entry[p].clone();
+            let mut done: Vec<usize> = Vec::new();
+            for &(_, r, _) in &joint_columns[j] {
+                if done.contains(&r) {
+                    continue;
+                }
+                done.push(r);
+                let first = terms.len();
+                terms.extend(
+                    joint_columns[j]
+                        .iter()
+                        .filter(|t| t.1 == r)
+                        .map(|&(d, _, v)| (d, v)),
+                );
+                let entry = updates.len();
+                updates.push(EntryUpdate {
+                    entry,
+                    from: column_entry[p][r],
+                    joint: j,
+                    terms: first..terms.len(),
+                });
+                column_entry[c][r] = Some(entry);
+            }
+        }
+        let mut body_columns = Vec::new();
+        let mut body_columns_start = vec![0];
+        for columns in &column_entry {
+            body_columns.extend(
+                columns
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(r, e)| e.map(|e| (r, e))),
+            );
+            body_columns_start.push(body_columns.len());
+        }
+        ReducedMap {
+            n_reduced: nr,
+            independent: cp.independent.clone(),
+            coordinate_columns,
+            entries: vec![SpatialMotion::zero(); updates.len()],
+            updates,
+            terms,
+            body_columns,
+            body_columns_start,
+        }
+    }
+
+    /// The (reduced column, entry) pairs of body `b`'s possibly nonzero Jacobian columns.
+    fn columns(&self, b: usize) -> &[(usize, usize)] {
+        &self.body_columns[self.body_columns_start[b]..self.body_columns_start[b + 1]]
+    }
+
+    /// Every entry `J_b,r` at the current joint kinematics, by one pass down the tree.
+    fn update_jacobians(&mut self, dws: &DynamicsWorkspace) {
+        for u in &self.updates {
+            let mut e = match u.from {
+                Some(f) => self.entries[f],
+                None => SpatialMotion::zero(),
+            };
+            let s = &dws.joint_kinematics[u.joint].s_ground;
+            for &(d, v) in &self.terms[u.terms.clone()] {
+                e += s[d] * v;
+            }
+            self.entries[u.entry] = e;
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -95,6 +200,23 @@ struct MuscleModel {
     spanned: Vec<(usize, Vec<usize>)>,
     /// Coordinates whose moment arm may be nonzero.
     coordinates: Vec<usize>,
+    /// Range in [`PathWorkspace::arm_columns`] (empty without a coupling).
+    arm_columns: std::ops::Range<usize>,
+    /// Range in [`PathWorkspace::products`].
+    products: std::ops::Range<usize>,
+    /// Whether some point is a `MovingPathPoint`.
+    has_moving: bool,
+}
+
+/// One term `J_b,r · w_s` of a reduced moment arm.
+#[derive(Debug, Clone, Copy)]
+struct ArmProduct {
+    /// Muscle-local body slot s.
+    slot: usize,
+    /// Index of `J_b,r` in [`ReducedMap::entries`].
+    entry: usize,
+    /// Position of r in the muscle's `arm_columns`.
+    column: usize,
 }
 
 /// Path structure (fixed) and per-state results for every muscle.
@@ -105,8 +227,17 @@ pub struct PathWorkspace {
     /// Body of each slot (flat over muscles).
     slot_body: Vec<usize>,
     n_bodies: usize,
-    /// One muscle's reduced moment arms while they are summed [m].
+    /// One muscle's reduced moment arms while they are summed, in its `arm_columns` order [m].
     arm_row: Vec<f64>,
+    /// Per muscle, (reduced column, full index of that reduced coordinate) of each reduced moment
+    /// arm it computes, ascending; flat over muscles. Its other entries of `moment_arm_reduced`
+    /// are zero from the start and never written.
+    arm_columns: Vec<(usize, usize)>,
+    /// Per muscle, the Jacobian–wrench products its reduced moment arms sum, slot by slot; flat.
+    products: Vec<ArmProduct>,
+    /// Per moving-point term, (position in its muscle's `arm_columns`, C entry) of its reduced
+    /// columns.
+    moving_reduced: Vec<Vec<(usize, f64)>>,
 
     // ---- valid after muscle_paths ----
     /// Muscle–tendon length l_MT per muscle [m].
@@ -251,13 +382,17 @@ impl PathWorkspace {
                 n_slots: bodies.len(),
                 spanned,
                 coordinates,
+                arm_columns: 0..0,
+                products: 0..0,
+                has_moving: false,
             });
         }
         let mut moving = Vec::new();
-        for (m, mm) in muscles.iter().enumerate() {
+        for (m, mm) in muscles.iter_mut().enumerate() {
             for p in &points[mm.first_point..mm.first_point + mm.n_points] {
                 if let PointKind::Moving { coordinates, .. } = &p.kind {
                     moving.extend(coordinates.iter().map(|&c| (m, c)));
+                    mm.has_moving = true;
                 }
             }
         }
@@ -267,31 +402,65 @@ impl PathWorkspace {
         let reduced = match coupling {
             Some(cp) => {
                 dim("coupling coordinates", cp.n_full(), nc)?;
-                let nr = cp.n_reduced();
-                let mut joint_columns = vec![Vec::new(); dws.joints.len()];
-                let mut coordinate_columns = vec![Vec::new(); nc];
-                for &(i, r, v) in &cp.entries {
-                    let (j, d) = dws.coordinate_dof[i];
-                    joint_columns[j].push((d, r, v));
-                    coordinate_columns[i].push((r, v));
-                }
-                let body_moves = (0..nb)
-                    .map(|b| {
-                        (0..dws.joints.len())
-                            .any(|j| !joint_columns[j].is_empty() && dws.in_subtree(b, j))
-                    })
-                    .collect();
-                Some(ReducedMap {
-                    n_reduced: nr,
-                    independent: cp.independent.clone(),
-                    joint_columns,
-                    coordinate_columns,
-                    body_jacobian: vec![SpatialMotion::zero(); nb * nr],
-                    body_moves,
-                })
+                Some(ReducedMap::new(dws, cp, nc))
             }
             None => None,
         };
+        // Per muscle, the products J_b,r · w_s its reduced moment arms sum (those of the bodies'
+        // structurally nonzero Jacobian columns), and the columns they fill; moving points'
+        // coordinates add their columns.
+        let mut arm_columns = Vec::new();
+        let mut products = Vec::new();
+        let mut moving_reduced = vec![Vec::new(); moving.len()];
+        if let Some(rm) = &reduced {
+            let mut t = 0;
+            for (m, mm) in muscles.iter_mut().enumerate() {
+                let bodies = &slot_body[mm.first_slot..mm.first_slot + mm.n_slots];
+                let entry =
+                    |b: usize, r: usize| rm.columns(b).iter().find(|c| c.0 == r).map(|c| c.1);
+                let first_column = arm_columns.len();
+                let first_product = products.len();
+                let mut summed = Vec::new();
+                for r in 0..rm.n_reduced {
+                    if bodies.iter().any(|&b| entry(b, r).is_some()) {
+                        summed.push(r);
+                    }
+                }
+                let mut moved = Vec::new();
+                while t < moving.len() && moving[t].0 == m {
+                    moved.extend(rm.coordinate_columns[moving[t].1].iter().map(|c| c.0));
+                    t += 1;
+                }
+                for r in 0..rm.n_reduced {
+                    if summed.contains(&r) || moved.contains(&r) {
+                        arm_columns.push((r, rm.independent[r]));
+                    }
+                }
+                let columns = &arm_columns[first_column..];
+                let position = |r: usize| columns.iter().position(|c| c.0 == r).unwrap_or(0);
+                for (slot, &b) in bodies.iter().enumerate() {
+                    for &(r, e) in rm.columns(b) {
+                        if summed.contains(&r) {
+                            products.push(ArmProduct {
+                                slot,
+                                entry: e,
+                                column: position(r),
+                            });
+                        }
+                    }
+                }
+                for (tm, per_term) in moving.iter().zip(moving_reduced.iter_mut()) {
+                    if tm.0 == m {
+                        *per_term = rm.coordinate_columns[tm.1]
+                            .iter()
+                            .map(|&(r, v)| (position(r), v))
+                            .collect();
+                    }
+                }
+                mm.arm_columns = first_column..arm_columns.len();
+                mm.products = first_product..products.len();
+            }
+        }
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
         Ok(PathWorkspace {
             muscles,
@@ -299,6 +468,9 @@ impl PathWorkspace {
             slot_body,
             n_bodies: nb,
             arm_row: vec![0.0; n_reduced],
+            arm_columns,
+            products,
+            moving_reduced,
             length: vec![0.0; nm],
             lengthening_speed: vec![0.0; nm],
             moment_arm: DMatrix::zeros(nm, nc),
@@ -408,123 +580,73 @@ pub fn muscle_paths(
         slot_wrench,
         moving_generalized,
         moving,
-        slot_body,
         arm_row,
+        arm_columns,
+        products,
+        moving_reduced,
         ..
     } = pws;
     let full = *full_moment_arms || reduced.is_none();
     if let Some(rm) = reduced.as_mut() {
-        body_jacobians(dws, rm);
+        rm.update_jacobians(dws);
     }
     let mut moving_slot = 0;
     for (m, mm) in muscles.iter().enumerate() {
         let pts = mm.first_point..mm.first_point + mm.n_points;
-        // Positions and activity.
-        for k in pts.clone() {
-            let pm = &points[k];
-            let x = &dws.x_ground_body[pm.body];
-            point_force[k] = Vector3::zeros();
-            match &pm.kind {
-                PointKind::Fixed => {
-                    point_ground[k] = x.transform_point(&pm.location);
-                    point_active[k] = true;
-                }
-                PointKind::Conditional { coordinate, range } => {
-                    let v = q[*coordinate];
-                    point_ground[k] = x.transform_point(&pm.location);
-                    point_active[k] = v >= range[0] && v <= range[1];
-                }
-                PointKind::Moving {
-                    functions,
-                    coordinates,
-                } => {
-                    let mut l = Vector3::zeros();
-                    for i in 0..3 {
-                        l[i] = functions[i].eval(q[coordinates[i]]).0;
-                    }
-                    point_ground[k] = x.transform_point(&l);
-                    point_active[k] = true;
-                }
-            }
-        }
-        // Segments between consecutive active points.
-        let mut total = 0.0;
-        let mut prev: Option<usize> = None;
-        for k in pts.clone() {
-            if !point_active[k] {
-                continue;
-            }
-            if let Some(p) = prev {
-                let d = point_ground[k] - point_ground[p];
-                let len = d.norm();
-                total += len;
-                if len > 1e-12 {
-                    let u = d / len;
-                    point_force[p] += u;
-                    point_force[k] -= u;
-                }
-            }
-            prev = Some(k);
-        }
-        length[m] = total;
-        // Unit wrenches per body slot.
         let slots = &mut slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots];
-        for w in slots.iter_mut() {
-            *w = SpatialForce::zero();
-        }
-        for k in pts.clone() {
-            if point_active[k] {
-                slots[points[k].slot] +=
-                    SpatialForce::from_point_force(&point_ground[k], &point_force[k]);
-            }
-        }
+        slots.fill(SpatialForce::zero());
+        length[m] = path_points(
+            q,
+            dws,
+            &points[pts.clone()],
+            &mut point_ground[pts.clone()],
+            &mut point_active[pts.clone()],
+            &mut point_force[pts.clone()],
+            slots,
+        );
         // Moving-point terms (the point slides on its body).
         let first_moving = moving_slot;
-        for k in pts {
-            let pm = &points[k];
-            if let PointKind::Moving {
-                functions,
-                coordinates,
-            } = &pm.kind
-            {
-                let r = &dws.x_ground_body[pm.body].rotation;
-                for i in 0..3 {
-                    let slope = functions[i].eval(q[coordinates[i]]).1;
-                    moving_generalized[moving_slot] = point_force[k].dot(&r.column(i)) * slope;
-                    moving_slot += 1;
+        if mm.has_moving {
+            for k in pts {
+                let pm = &points[k];
+                if let PointKind::Moving {
+                    functions,
+                    coordinates,
+                } = &pm.kind
+                {
+                    let r = &dws.x_ground_body[pm.body].rotation;
+                    for i in 0..3 {
+                        let slope = functions[i].eval(q[coordinates[i]]).1;
+                        moving_generalized[moving_slot] = point_force[k].dot(&r.column(i)) * slope;
+                        moving_slot += 1;
+                    }
                 }
             }
         }
         let moving_terms = first_moving..moving_slot;
         if let Some(rm) = reduced.as_ref() {
-            let nr = rm.n_reduced;
-            let mut speed = 0.0;
-            // Slot by slot over a row of sums: each arm still adds its slots in order.
-            arm_row.fill(0.0);
-            let bodies = &slot_body[mm.first_slot..mm.first_slot + mm.n_slots];
-            for (w, &b) in slots.iter().zip(bodies) {
-                if rm.body_moves[b] {
-                    let jacobian = &rm.body_jacobian[b * nr..(b + 1) * nr];
-                    for (arm, j) in arm_row.iter_mut().zip(jacobian) {
-                        *arm += j.dot(w);
-                    }
-                }
-            }
-            for (r, &arm) in arm_row.iter().enumerate() {
-                moment_arm_reduced[(m, r)] = arm;
+            // R_r[m, r] = Σ_slots J_b,r · w_s, each column adding its slots in order, over the
+            // precomputed products (the structurally zero ones left out).
+            let columns = &arm_columns[mm.arm_columns.clone()];
+            let arm = &mut arm_row[..columns.len()];
+            arm.fill(0.0);
+            for p in &products[mm.products.clone()] {
+                arm[p.column] += rm.entries[p.entry].dot(&slots[p.slot]);
             }
             for t in moving_terms.clone() {
-                let c = moving[t].1;
-                for &(r, v) in &rm.coordinate_columns[c] {
-                    moment_arm_reduced[(m, r)] += v * moving_generalized[t];
+                for &(column, v) in &moving_reduced[t] {
+                    arm[column] += v * moving_generalized[t];
                 }
             }
-            for r in 0..nr {
-                speed -= moment_arm_reduced[(m, r)] * qd[rm.independent[r]];
+            let mut speed = 0.0;
+            for (&(r, full_index), &a) in columns.iter().zip(arm.iter()) {
+                moment_arm_reduced[(m, r)] = a;
+                speed -= a * qd[full_index];
             }
             lengthening_speed[m] = speed;
         }
         if full {
+            let slots = &slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots];
             for &c in &mm.coordinates {
                 moment_arm[(m, c)] = 0.0;
             }
@@ -555,20 +677,71 @@ pub fn muscle_paths(
     Ok(())
 }
 
-/// `J_b,r` for every body by one pass down the tree.
-fn body_jacobians(dws: &DynamicsWorkspace, rm: &mut ReducedMap) {
-    let nr = rm.n_reduced;
-    for r in 0..nr {
-        rm.body_jacobian[r] = SpatialMotion::zero();
-    }
-    for (j, joint) in dws.joints.iter().enumerate() {
-        let (p, c) = (joint.parent, joint.child);
-        for r in 0..nr {
-            rm.body_jacobian[c * nr + r] = rm.body_jacobian[p * nr + r];
+/// One muscle's path at `q`: fills its points' ground positions, activity and unit-tension
+/// forces, adds each active point's wrench to its body slot in `slots` (zeroed by the caller),
+/// and returns the path length [m].
+///
+/// One pass over the points: a point's force `u_out − u_in` is complete once the next active
+/// point is known, and its wrench is added then, so the slots receive their points in path
+/// order (the same sums as a separate pass would form).
+fn path_points(
+    q: &[f64],
+    dws: &DynamicsWorkspace,
+    points: &[PointModel],
+    ground: &mut [Vector3<f64>],
+    active: &mut [bool],
+    force: &mut [Vector3<f64>],
+    slots: &mut [SpatialForce],
+) -> f64 {
+    let mut total = 0.0;
+    // The last active point so far: index, position and force (its outgoing term pending).
+    let mut prev: Option<(usize, Vector3<f64>, Vector3<f64>)> = None;
+    for (k, pm) in points.iter().enumerate() {
+        let x = &dws.x_ground_body[pm.body];
+        let (p, is_active) = match &pm.kind {
+            PointKind::Fixed => (x.transform_point(&pm.location), true),
+            PointKind::Conditional { coordinate, range } => {
+                let v = q[*coordinate];
+                (
+                    x.transform_point(&pm.location),
+                    v >= range[0] && v <= range[1],
+                )
+            }
+            PointKind::Moving {
+                functions,
+                coordinates,
+            } => {
+                let mut l = Vector3::zeros();
+                for i in 0..3 {
+                    l[i] = functions[i].eval(q[coordinates[i]]).0;
+                }
+                (x.transform_point(&l), true)
+            }
+        };
+        ground[k] = p;
+        active[k] = is_active;
+        if !is_active {
+            force[k] = Vector3::zeros();
+            continue;
         }
-        let kin = &dws.joint_kinematics[j];
-        for &(d, r, v) in &rm.joint_columns[j] {
-            rm.body_jacobian[c * nr + r] += kin.s_ground[d] * v;
+        let mut f = Vector3::zeros();
+        if let Some((i, pi, mut fi)) = prev {
+            let d = p - pi;
+            let len = d.norm();
+            total += len;
+            if len > 1e-12 {
+                let u = d / len;
+                fi += u;
+                f -= u;
+            }
+            force[i] = fi;
+            slots[points[i].slot] += SpatialForce::from_point_force(&pi, &fi);
         }
+        prev = Some((k, p, f));
     }
+    if let Some((i, pi, fi)) = prev {
+        force[i] = fi;
+        slots[points[i].slot] += SpatialForce::from_point_force(&pi, &fi);
+    }
+    total
 }
