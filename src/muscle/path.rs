@@ -247,6 +247,8 @@ pub struct PathWorkspace {
     /// Moment arms `−∂l/∂q` (muscles × full coordinates) [m or 1].
     pub moment_arm: DMatrix<f64>,
     /// Moment arms about the reduced coordinates `R C` (muscles × reduced), when a coupling was given.
+    /// Exactly 0 about a coordinate that moves all or none of a muscle's bodies together (the
+    /// torso's, for the neck muscles).
     pub moment_arm_reduced: DMatrix<f64>,
     /// Whether [`muscle_paths`] also fills the full `moment_arm` (always without a coupling).
     pub full_moment_arms: bool,
@@ -406,9 +408,14 @@ impl PathWorkspace {
             }
             None => None,
         };
-        // Per muscle, the products J_b,r · w_s its reduced moment arms sum (those of the bodies'
-        // structurally nonzero Jacobian columns), and the columns they fill; moving points'
-        // coordinates add their columns.
+        // Per muscle, the products J_b,r · w_s its reduced moment arms sum, and the columns they
+        // fill. A column in which every slot's body has the same Jacobian entry (or none) is left
+        // out: its arm is J·Σ_s w_s, exactly 0 since a muscle's unit wrenches sum to zero (its
+        // point forces do, and so do their moments, the forces lying along the path), which the
+        // sum would only give as round-off (~1e-17 m). Those are the columns of the joints that
+        // carry all the muscle's bodies: the torso's for every neck muscle, the cervical levels'
+        // for a muscle between skull and hyoid, and so on. Moving points' coordinates add their
+        // columns.
         let mut arm_columns = Vec::new();
         let mut products = Vec::new();
         let mut moving_reduced = vec![Vec::new(); moving.len()];
@@ -422,7 +429,8 @@ impl PathWorkspace {
                 let first_product = products.len();
                 let mut summed = Vec::new();
                 for r in 0..rm.n_reduced {
-                    if bodies.iter().any(|&b| entry(b, r).is_some()) {
+                    let e0 = entry(bodies[0], r);
+                    if !bodies.iter().all(|&b| entry(b, r) == e0) {
                         summed.push(r);
                     }
                 }
@@ -626,7 +634,7 @@ pub fn muscle_paths(
         let moving_terms = first_moving..moving_slot;
         if let Some(rm) = reduced.as_ref() {
             // R_r[m, r] = Σ_slots J_b,r · w_s, each column adding its slots in order, over the
-            // precomputed products (the structurally zero ones left out).
+            // precomputed products (structural zeros and columns that sum to zero left out).
             let columns = &arm_columns[mm.arm_columns.clone()];
             let arm = &mut arm_row[..columns.len()];
             arm.fill(0.0);
