@@ -104,7 +104,20 @@ pub fn force_velocity_with_derivative(v: f64) -> (f64, f64) {
     let z = D2 * v + D3;
     let root = (z * z + 1.0).sqrt();
     // ln(z + √(z²+1)) = asinh(z); its derivative is 1/√(z²+1).
-    (D1 * z.asinh() + D4, D1 * D2 / root)
+    (D1 * asinh_with_root(z, root) + D4, D1 * D2 / root)
+}
+
+/// asinh(z) = sign(z)·ln(|z| + √(z²+1)) given `root` = √(z²+1): one logarithm, where
+/// `f64::asinh` costs a `hypot` and a `ln_1p` (three times the instructions). The odd form
+/// avoids the cancellation of z + √(z²+1) for z < 0. Near z = 0 the error is ~1e-16 absolute
+/// rather than relative, which f_V = d1·asinh + d4 (≈ 0.88 there) does not see.
+fn asinh_with_root(z: f64, root: f64) -> f64 {
+    let a = z.abs();
+    if a > 1e150 {
+        // z² overflows: asinh |z| = ln 2|z| to double precision.
+        return (a.ln() + std::f64::consts::LN_2).copysign(z);
+    }
+    (a + root).ln().copysign(z)
 }
 
 /// Normalized fibre velocity ṽ [1] at which f_V(ṽ) = `f` [1]: the inverse of [`force_velocity`].

@@ -213,7 +213,9 @@ impl HillMuscle {
                 tendon_slack_length: self.tendon_slack_length,
             });
         }
-        let length = along.hypot(self.fiber_width);
+        // √(along² + w²) rather than `hypot` (half the instructions): lengths are far from
+        // overflow, and the two differ by at most an ulp.
+        let length = (along * along + self.fiber_width * self.fiber_width).sqrt();
         let cos_pennation = along / length;
         let velocity = v_mt * cos_pennation;
         Ok(FibreKinematics {
