@@ -19,7 +19,6 @@ const CRITERIA: [Criterion; 4] = [
     Criterion::FatigueWeighted,
 ];
 
-/// One test only, so that no other test thread allocates while counting.
 #[test]
 fn fast_solves_allocate_nothing() {
     // Guards the guard: if counting were broken, the checks below would pass vacuously.
