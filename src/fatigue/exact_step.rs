@@ -16,6 +16,9 @@ const MAX_PIECES: usize = 8;
 
 type State = [f64; 3];
 
+/// Round-off of a boundary function g = w·(MA, MF) + c with |w|, |c| ≤ 1 and fractions in [0, 1].
+const G_ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+
 /// A boundary g = w·(MA, MF) + c of a regime; the trajectory is inside while g ≥ 0.
 #[derive(Clone, Copy)]
 struct Boundary {
@@ -122,8 +125,8 @@ fn regime_index(regime: Regime) -> usize {
     }
 }
 
-/// The exact step, regime piece by regime piece; the first piece spans the whole step, and
-/// with `fixed` its flow comes from the table.
+/// The exact step, regime piece by regime piece; with `fixed`, the flow of a piece that spans
+/// the whole step comes from the table.
 fn step_pieces(
     law: &Xia,
     fixed: Option<&XiaFixedStep>,
@@ -134,16 +137,16 @@ fn step_pieces(
     let mut y = x.values();
     let mut regime = Xia::regime(y[0], y[2], tl);
     let mut left = dt;
-    let mut whole_step = fixed;
     for _ in 0..MAX_PIECES {
         let resting = law.resting(regime, tl);
         let sys = law.dynamics_at(regime, tl, resting);
-        let end = match whole_step.take() {
-            Some(f) => {
+        // A piece that spans the whole step (the first, or one after a switch at t = 0).
+        let end = match fixed {
+            Some(f) if left == f.h => {
                 let p = &f.propagators[regime_index(regime)][usize::from(resting)];
                 sys.flow_with(p, y, left)
             }
-            None => sys.flow(y, left),
+            _ => sys.flow(y, left),
         };
         match first_exit(&sys, regime, tl, y, end, left) {
             None => return Compartments::raw3(end),
@@ -177,11 +180,21 @@ fn first_exit(
     // The rates at both ends serve every boundary's slope test.
     let (rate_0, rate_h) = (sys.rate(y0), sys.rate(end));
     let slope = |b: &Boundary, d: [f64; 2]| b.w[0] * d[0] + b.w[1] * d[1];
+    // Nearly every step: inside at both ends and no boundary approached then left (no exit).
+    let clear = |b: &Boundary| {
+        b.g(y0) >= 0.0 && b.g(end) >= 0.0 && !(slope(b, rate_0) < 0.0 && slope(b, rate_h) > 0.0)
+    };
+    if clear(&bounds[0]) && (n < 2 || clear(&bounds[1])) {
+        return None;
+    }
     let mut best: Option<(f64, Option<Regime>)> = None;
     for b in bounds.iter().take(n) {
         let g0 = b.g(y0);
-        let hit = if g0 < 0.0 && slope(b, rate_0) <= 0.0 {
-            // Outside already (round-off at a boundary) and moving out: switch now.
+        let s0 = slope(b, rate_0);
+        let hit = if (g0 < 0.0 && s0 <= 0.0) || (g0 < G_ROUND_OFF && s0 < 0.0) {
+            // On the boundary to round-off, or just outside, and moving out: switch now. (A
+            // muscle that slides along MA + MR = TL starts nearly every step there; a search
+            // for the crossing would bisect down to t = 0.)
             Some(0.0)
         } else if b.g(end) < 0.0 {
             // Inside at 0, outside at h: g has at most one extremum, so one crossing.
@@ -257,28 +270,48 @@ fn root_newton(sys: &RegimeDynamics, b: &Boundary, y0: State, mut lo: f64, mut h
         } else {
             lo = t;
         }
-        if g == 0.0 || hi - lo <= 4.0 * f64::EPSILON * hi {
+        // g sums fractions and a constant of at most 1, so |g| ≤ 8ε is its round-off: closer
+        // Newton steps only chase noise (they did, for up to 100 iterations, where g is flat).
+        if g.abs() <= G_ROUND_OFF || hi - lo <= 4.0 * f64::EPSILON * hi {
             break;
         }
     }
     t
 }
 
-/// Zero of dg/dt in (0, h) given dg(0) < 0 < dg(h), by bisection.
+/// Zero of dg/dt in (0, h) given dg(0) < 0 < dg(h): Newton's method on dg/dt with the
+/// curvature of the linear dynamics, from the chord's root and kept inside the bracket (bisection
+/// when a step would leave it). Bisection alone took ~50 flows per dip test.
 fn root_of_derivative(sys: &RegimeDynamics, b: &Boundary, y0: State, h: f64) -> f64 {
     let (mut lo, mut hi) = (0.0, h);
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        if b.dg(sys, sys.flow(y0, mid)) < 0.0 {
-            lo = mid;
+    let (s_lo, s_hi) = (b.dg(sys, y0), b.dg(sys, sys.flow(y0, h)));
+    // t_min only bounds the dip; a tighter one moves g(t_min) by far less than round-off.
+    let tol = 64.0 * f64::EPSILON * h;
+    let mut t = (h * s_lo / (s_lo - s_hi)).clamp(0.0, h);
+    for _ in 0..100 {
+        let y = sys.flow(y0, t);
+        let slope = b.dg(sys, y);
+        if slope < 0.0 {
+            lo = t;
+        } else if slope > 0.0 {
+            hi = t;
         } else {
-            hi = mid;
+            return t;
         }
-        if hi - lo <= 4.0 * f64::EPSILON * h {
-            break;
+        let c = sys.curvature(y);
+        let curvature = b.w[0] * c[0] + b.w[1] * c[1];
+        let newton = t - slope / curvature;
+        let next = if curvature > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - t).abs() <= tol || hi - lo <= tol {
+            return next;
         }
+        t = next;
     }
-    0.5 * (lo + hi)
+    t
 }
 
 #[cfg(test)]

@@ -307,6 +307,25 @@ impl RegimeDynamics {
         }
     }
 
+    /// (d²MA/dt², d²MF/dt²) [1/s²] at `y`: the rates change as A·rate (K·rate) along the flow.
+    #[inline]
+    pub fn curvature(&self, y: [f64; 3]) -> [f64; 2] {
+        match self {
+            RegimeDynamics::Triangular(sys) => {
+                let r = sys.rhs([y[0], y[2]]);
+                let a = &sys.a;
+                [
+                    a[0][0] * r[0] + a[0][1] * r[1],
+                    a[1][0] * r[0] + a[1][1] * r[1],
+                ]
+            }
+            RegimeDynamics::Cycle(sys) => {
+                let d = sys.rhs(sys.rhs(y));
+                [d[0], d[2]]
+            }
+        }
+    }
+
     /// (dMA/dt, dMF/dt) [1/s] at `y`.
     #[inline]
     pub fn rate(&self, y: [f64; 3]) -> [f64; 2] {
