@@ -25,6 +25,7 @@ mod dual_newton;
 mod kernels;
 
 use super::dense::cholesky_solve_in_place;
+pub(crate) use kernels::Capped;
 
 /// Which bound, if any, holds a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -141,11 +142,6 @@ impl BoxQp {
         &self.force
     }
 
-    /// (Rᵀλ)ᵢ at the last solve.
-    pub(crate) fn u(&self) -> &[f64] {
-        &self.u
-    }
-
     /// Which bound holds each force at the last solve.
     pub(crate) fn state(&self) -> &[Bound] {
         &self.state
@@ -221,6 +217,12 @@ impl BoxQp {
     /// The equality residual g = τ − R·F − λ/w_res at the answer [N·m].
     pub(crate) fn equality_residual(&self) -> &[f64] {
         &self.grad
+    }
+
+    /// The min–max terms of the answer's capped muscles, see [`kernels::capped_terms`]:
+    /// (φ'(t), h₀, largest effort), v into `v`.
+    pub(crate) fn capped_terms(&self, c: &Capped, v: &mut [f64]) -> (f64, f64, f64) {
+        kernels::capped_terms(c, &self.u, &self.state, &self.force, v)
     }
 
     /// Forms and factors M over the forces marked Free in `state`.

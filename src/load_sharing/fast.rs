@@ -14,7 +14,7 @@
 //! a bracket (regula falsi or bisection when it would leave it), and every box QP is
 //! warm-started from the previous one.
 
-use super::box_qp::{Bound, BoxQp, BoxQpData, Tolerances};
+use super::box_qp::{Bound, BoxQp, BoxQpData, Capped, Tolerances};
 
 /// The shifted min–max box QP with the current caps `hi`, borrowing the solver's fields one by
 /// one (so that `qp` stays free to borrow mutably).
@@ -239,13 +239,14 @@ impl FastSolver {
             })?;
         // φ'(t) = 1/ε − Σ_U μᵢ ΔFᵢ and φ''(t) = Σ_U wᵢ ΔFᵢ² + vᵀ M⁻¹ v on this active set.
         let kappa = 1.0 / self.settings.min_max_regularization;
-        let (slope, mut curvature, effort) = capped_terms(
-            &self.qp,
-            problem.moment_arms.as_slice(),
-            &self.range,
-            &self.w,
-            &self.hi,
-            kappa,
+        let (slope, mut curvature, effort) = self.qp.capped_terms(
+            &Capped {
+                r: problem.moment_arms.as_slice(),
+                range: &self.range,
+                w: &self.w,
+                hi: &self.hi,
+                kappa,
+            },
             &mut self.v,
         );
         if curvature > 0.0 {
@@ -293,13 +294,14 @@ impl FastSolver {
             };
             let step = if stepped { Some(&self.step[..]) } else { None };
             let g_norm = self.qp.evaluate_at(&data, step);
-            let (slope, h0, _) = capped_terms(
-                &self.qp,
-                problem.moment_arms.as_slice(),
-                &self.range,
-                &self.w,
-                &self.hi,
-                kappa,
+            let (slope, h0, _) = self.qp.capped_terms(
+                &Capped {
+                    r: problem.moment_arms.as_slice(),
+                    range: &self.range,
+                    w: &self.w,
+                    hi: &self.hi,
+                    kappa,
+                },
                 &mut self.v,
             );
             if !self.qp.factor(&data) {
@@ -365,13 +367,14 @@ impl FastSolver {
                 *h = t * m;
             }
             if level == Level::Interior {
-                let (_, h0, _) = capped_terms(
-                    &self.qp,
-                    problem.moment_arms.as_slice(),
-                    &self.range,
-                    &self.w,
-                    &self.hi,
-                    kappa,
+                let (_, h0, _) = self.qp.capped_terms(
+                    &Capped {
+                        r: problem.moment_arms.as_slice(),
+                        range: &self.range,
+                        w: &self.w,
+                        hi: &self.hi,
+                        kappa,
+                    },
                     &mut self.v,
                 );
                 let data = min_max_data!(self, problem);
@@ -516,39 +519,4 @@ impl FastSolver {
             residual: hi.t - lo.t,
         })
     }
-}
-
-/// φ'(t) = κ − Σ_U μᵢ ΔFᵢ, the curvature part Σ_U wᵢ ΔFᵢ² and v = Σ_U Rᵢ ΔFᵢ (into `v`) over
-/// the capped muscles U of the box QP's answer, and the largest effort reached.
-fn capped_terms(
-    qp: &BoxQp,
-    r: &[f64],
-    range: &[f64],
-    w: &[f64],
-    hi: &[f64],
-    kappa: f64,
-    v: &mut [f64],
-) -> (f64, f64, f64) {
-    let n_c = v.len();
-    let (u, state, force) = (qp.u(), qp.state(), qp.force());
-    let (mut slope, mut curvature, mut effort) = (kappa, 0.0, 0.0f64);
-    v.fill(0.0);
-    for (i, col) in r.chunks_exact(n_c).enumerate() {
-        let dr = range[i];
-        if dr <= 0.0 {
-            continue;
-        }
-        effort = effort.max(force[i] / dr);
-        // Capped: at the cap t·ΔF with the gradient pushing up (also when t = 0 pins the force
-        // at F_min = cap, where the working set calls it fixed at the lower bound).
-        let mu = u[i] - w[i] * hi[i];
-        if state[i] != Bound::Free && force[i] >= hi[i] && mu > 0.0 {
-            slope -= mu * dr;
-            curvature += w[i] * dr * dr;
-            for (vj, a) in v.iter_mut().zip(col) {
-                *vj += a * dr;
-            }
-        }
-    }
-    (slope, curvature, effort)
 }

@@ -184,6 +184,105 @@ fn newton_dynamic(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     }
 }
 
+/// The inputs of [`capped_terms`] besides the box QP's answer.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Capped<'a> {
+    /// R, n_coord × n_muscle column-major [m].
+    pub r: &'a [f64],
+    /// ΔFᵢ = F_maxᵢ − F_minᵢ [N].
+    pub range: &'a [f64],
+    pub w: &'a [f64],
+    /// The caps t·ΔFᵢ [N].
+    pub hi: &'a [f64],
+    /// The marginal cost of effort 1/ε [1].
+    pub kappa: f64,
+}
+
+/// Over the capped muscles U of an answer (u = Rᵀλ, states, forces): φ'(t) = κ − Σ_U μᵢ ΔFᵢ
+/// (μᵢ = uᵢ − wᵢ·hiᵢ), h₀ = Σ_U wᵢ ΔFᵢ², v = Σ_U Rᵢ ΔFᵢ (into `v`), and the largest effort
+/// maxᵢ Fᵢ/ΔFᵢ. One pass; the sums run in muscle order.
+pub(super) fn capped_terms(
+    c: &Capped,
+    u: &[f64],
+    state: &[Bound],
+    force: &[f64],
+    v: &mut [f64],
+) -> (f64, f64, f64) {
+    by_size!(
+        v.len(),
+        capped_fixed,
+        capped_dynamic,
+        (c, u, state, force, v)
+    )
+}
+
+/// Whether muscle i counts as capped: at the cap with the gradient pushing up (also when t = 0
+/// pins the force at F_min = cap, where the working set calls it fixed at the lower bound).
+#[inline(always)]
+fn is_capped(state: Bound, force: f64, hi: f64, mu: f64) -> bool {
+    state != Bound::Free && force >= hi && mu > 0.0
+}
+
+fn capped_fixed<const N: usize>(
+    c: &Capped,
+    u: &[f64],
+    state: &[Bound],
+    force: &[f64],
+    v: &mut [f64],
+) -> (f64, f64, f64) {
+    let (cols, _) = c.r.as_chunks::<N>();
+    let (mut slope, mut curvature, mut effort) = (c.kappa, 0.0, 0.0f64);
+    let mut acc = [0.0f64; N];
+    let muscles = cols
+        .iter()
+        .zip(c.range.iter().zip(c.w.iter().zip(c.hi)))
+        .zip(u.iter().zip(state.iter().zip(force)));
+    for ((col, (&dr, (&w, &hi))), (&ui, (&s, &f))) in muscles {
+        if dr <= 0.0 {
+            continue;
+        }
+        effort = effort.max(f / dr);
+        let mu = ui - w * hi;
+        if is_capped(s, f, hi, mu) {
+            slope -= mu * dr;
+            curvature += w * dr * dr;
+            for j in 0..N {
+                acc[j] += col[j] * dr;
+            }
+        }
+    }
+    v.copy_from_slice(&acc);
+    (slope, curvature, effort)
+}
+
+fn capped_dynamic(
+    c: &Capped,
+    u: &[f64],
+    state: &[Bound],
+    force: &[f64],
+    v: &mut [f64],
+) -> (f64, f64, f64) {
+    let n_c = v.len();
+    let (mut slope, mut curvature, mut effort) = (c.kappa, 0.0, 0.0f64);
+    v.fill(0.0);
+    for (i, col) in c.r.chunks_exact(n_c).enumerate() {
+        let dr = c.range[i];
+        if dr <= 0.0 {
+            continue;
+        }
+        effort = effort.max(force[i] / dr);
+        let mu = u[i] - c.w[i] * c.hi[i];
+        if is_capped(state[i], force[i], c.hi[i], mu) {
+            slope -= mu * dr;
+            curvature += c.w[i] * dr * dr;
+            for (vj, a) in v.iter_mut().zip(col) {
+                *vj += a * dr;
+            }
+        }
+    }
+    (slope, curvature, effort)
+}
+
 /// τ' = τ − Σ_fixed Rᵢ Fᵢ, the torque left to the free forces.
 pub(super) fn fixed_rhs(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
     by_size!(
