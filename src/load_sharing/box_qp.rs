@@ -89,6 +89,8 @@ pub(crate) struct BoxQp {
     force: Vec<f64>,
     state: Vec<Bound>,
     lambda: Vec<f64>,
+    /// The warm λ, kept while the warm working set is checked.
+    lambda_start: Vec<f64>,
     u: Vec<f64>,
     reserve: Vec<f64>,
     /// The equality residual g = τ − R·F − λ/w_res at the answer (dual method).
@@ -111,6 +113,7 @@ impl BoxQp {
             force: vec![0.0; n_m],
             state: vec![Bound::Lower; n_m],
             lambda: vec![0.0; n_c],
+            lambda_start: vec![0.0; n_c],
             u: vec![0.0; n_m],
             reserve: vec![0.0; n_c],
             grad: vec![0.0; n_c],
@@ -149,7 +152,19 @@ impl BoxQp {
 
     /// Solves the box QP; returns the iterations of both methods together.
     pub(crate) fn solve(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
-        if !self.warm {
+        if self.warm {
+            // From one millisecond to the next the working set at hand (the previous answer's,
+            // or the clip at the warm λ) is usually still optimal: one subproblem on it checks
+            // that, cheaper than the first Newton step. If it is not, the dual method starts
+            // from the warm λ as if this check had not been made.
+            self.lambda_start.copy_from_slice(&self.lambda);
+            // Any factor left is that of a previous problem's data.
+            self.factor_valid = false;
+            if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
+                return Ok(1);
+            }
+            self.lambda.copy_from_slice(&self.lambda_start);
+        } else {
             self.lambda.fill(0.0);
         }
         let budget = DUAL_ITERATIONS.min(tol.max_iterations);
