@@ -101,6 +101,10 @@ pub(crate) struct BoxQp {
     m: Vec<f64>,
     /// Whether `m` holds the factor for the free set of `state`.
     factor_valid: bool,
+    /// Whether the answer is [`Self::polish`]'s first branch — canonical on its working set with
+    /// every multiplier agreeing — for the data of the last call, so that polishing again with
+    /// the same data would reproduce it bit for bit.
+    polished: bool,
     dual: dual_newton::Workspace,
     primal: active_set::Workspace,
 }
@@ -120,6 +124,7 @@ impl BoxQp {
             warm: false,
             m: vec![0.0; n_c * n_c],
             factor_valid: false,
+            polished: false,
             dual: dual_newton::Workspace::new(n_c, n_m),
             primal: active_set::Workspace::new(n_c, n_m),
         }
@@ -152,6 +157,7 @@ impl BoxQp {
 
     /// Solves the box QP; returns the iterations of both methods together.
     pub(crate) fn solve(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
+        self.polished = false;
         if self.warm {
             // From one millisecond to the next the working set at hand (the previous answer's,
             // or the clip at the warm λ) is usually still optimal: one subproblem on it checks
@@ -161,6 +167,7 @@ impl BoxQp {
             // Any factor left is that of a previous problem's data.
             self.factor_valid = false;
             if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
+                self.polished = true;
                 return Ok(1);
             }
             self.lambda.copy_from_slice(&self.lambda_start);
@@ -185,8 +192,10 @@ impl BoxQp {
     /// [`Self::canonical`]'s, a function of the problem and the final working set alone — not of
     /// the path that found it — so warm and cold starts give bit-identical results.
     pub(crate) fn polish(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
+        self.polished = false;
         if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
             self.warm = true;
+            self.polished = true;
             return Ok(1);
         }
         let it = self
@@ -225,8 +234,15 @@ impl BoxQp {
             *r = l / d.w_res + g;
         }
         self.factor_valid = false;
+        self.polished = false;
         self.warm = true;
         v.grad_norm
+    }
+
+    /// Whether [`Self::polish`] with the data of the last call would return its answer unchanged
+    /// (in one iteration): the caller may then skip it, if the data are the same.
+    pub(crate) fn is_polished(&self) -> bool {
+        self.polished
     }
 
     /// The equality residual g = τ − R·F − λ/w_res at the answer [N·m].

@@ -73,6 +73,9 @@ pub struct FastSolver {
     snapshot: Vec<Bound>,
     /// Effort level of the last min–max solve (warm start).
     t_last: Option<f64>,
+    /// The level of the last [`Self::evaluate_effort`] of this solve, whose box-QP answer is
+    /// still in `qp`.
+    t_evaluated: Option<f64>,
 }
 
 /// How the search ended.
@@ -130,6 +133,7 @@ impl FastSolver {
             step: vec![0.0; n_coord],
             snapshot: vec![Bound::Free; n_m],
             t_last: None,
+            t_evaluated: None,
         })
     }
 
@@ -237,6 +241,7 @@ impl FastSolver {
                 iterations: e.iterations,
                 residual: e.residual,
             })?;
+        self.t_evaluated = Some(t);
         // φ'(t) = 1/ε − Σ_U μᵢ ΔFᵢ and φ''(t) = Σ_U wᵢ ΔFᵢ² + vᵀ M⁻¹ v on this active set.
         let kappa = 1.0 / self.settings.min_max_regularization;
         let (slope, mut curvature, effort) = self.qp.capped_terms(
@@ -340,6 +345,7 @@ impl FastSolver {
         problem: &Problem,
         tol: &Tolerances,
     ) -> Result<(u32, f64), LoadSharingError> {
+        self.t_evaluated = None;
         let (it, t, level) = self.search_min_max(problem, tol)?;
         let (more, t) = self.finish_min_max(problem, tol, t, level)?;
         self.t_last = Some(t);
@@ -391,6 +397,12 @@ impl FastSolver {
                 for (h, m) in self.hi.iter_mut().zip(&self.range) {
                     *h = t * m;
                 }
+            }
+            if level == Level::Fixed && self.t_evaluated == Some(t) && self.qp.is_polished() {
+                // The search's last box QP, at this very t, is already polished: polishing it
+                // again would reproduce it bit for bit, in one iteration.
+                iterations += 1;
+                break;
             }
             self.snapshot.copy_from_slice(self.qp.state());
             let data = min_max_data!(self, problem);
