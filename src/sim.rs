@@ -1063,9 +1063,11 @@ impl Pipeline {
             let p = self.sharing.problem_mut();
             for (row, &r) in self.muscle_coords.iter().enumerate() {
                 p.tau[row] = self.tau_required_red[r];
-                for m in 0..self.bounds.len() {
-                    p.moment_arms[(row, m)] = self.paths.moment_arm_reduced[(m, r)];
-                }
+                // Row `row` of R is column r of the muscles' reduced moment arms (one checked
+                // strided copy rather than an indexed, bounds-checked store per muscle).
+                p.moment_arms
+                    .row_mut(row)
+                    .tr_copy_from(&self.paths.moment_arm_reduced.column(r));
             }
             for m in 0..self.bounds.len() {
                 p.f_min[m] = self.bounds[m].f_min;
