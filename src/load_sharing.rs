@@ -270,13 +270,8 @@ impl Problem {
             ("f_max", self.f_max.as_slice()),
             ("fatigue_rate", self.fatigue_rate.as_slice()),
         ];
-        // Fast path: x·0 is 0 for finite x and NaN for NaN or ±∞, so this sum is finite exactly
-        // when every value is; only then is the search for the culprit skipped.
-        let sum: f64 = arrays
-            .iter()
-            .map(|(_, v)| v.iter().map(|x| x * 0.0).sum::<f64>())
-            .sum();
-        if !sum.is_finite() {
+        // Fast path (see `all_finite`); only if it fails is the culprit searched for.
+        if !arrays.iter().all(|(_, v)| all_finite(v)) {
             for (what, values) in arrays {
                 if let Some((index, &value)) =
                     values.iter().enumerate().find(|(_, v)| !v.is_finite())
@@ -297,6 +292,23 @@ impl Problem {
         }
         Ok(())
     }
+}
+
+/// Whether every value is finite: x·0 is 0 for finite x and NaN for NaN or ±∞, so the sum of
+/// those products is finite exactly when every value is. Eight independent partial sums let the
+/// compiler vectorise the loop, and no branch per value is needed.
+fn all_finite(values: &[f64]) -> bool {
+    let mut acc = [0.0f64; 8];
+    let (chunks, rest) = values.as_chunks::<8>();
+    for chunk in chunks {
+        for (a, x) in acc.iter_mut().zip(chunk) {
+            *a += x * 0.0;
+        }
+    }
+    for x in rest {
+        acc[0] += x * 0.0;
+    }
+    acc.iter().sum::<f64>().is_finite()
 }
 
 /// The answer of one solve.

@@ -191,8 +191,8 @@ impl FastSolver {
         };
         // Min–max solved for F' = F − F_min.
         let shift = t.is_some();
-        for (i, f) in out.force.iter_mut().enumerate() {
-            *f = self.qp.force()[i] + if shift { f_min[i] } else { 0.0 };
+        for ((f, &x), &lo) in out.force.iter_mut().zip(self.qp.force()).zip(f_min) {
+            *f = x + if shift { lo } else { 0.0 };
         }
         out.multiplier
             .as_mut_slice()
