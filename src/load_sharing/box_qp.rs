@@ -130,6 +130,14 @@ impl BoxQp {
         }
     }
 
+    /// Marks the start of a new problem (new R or weights): a factor of M or a polished answer
+    /// left from the last one is stale. Within one problem only τ and the bounds may change
+    /// between calls, and M depends on neither.
+    pub(crate) fn begin_problem(&mut self) {
+        self.factor_valid = false;
+        self.polished = false;
+    }
+
     /// Forgets the warm start.
     pub(crate) fn reset(&mut self) {
         self.warm = false;
@@ -164,8 +172,6 @@ impl BoxQp {
             // that, cheaper than the first Newton step. If it is not, the dual method starts
             // from the warm λ as if this check had not been made.
             self.lambda_start.copy_from_slice(&self.lambda);
-            // Any factor left is that of a previous problem's data.
-            self.factor_valid = false;
             if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
                 self.polished = true;
                 return Ok(1);

@@ -76,6 +76,9 @@ pub struct FastSolver {
     /// The level of the last [`Self::evaluate_effort`] of this solve, whose box-QP answer is
     /// still in `qp`.
     t_evaluated: Option<f64>,
+    /// h₀ when `v` and `z` = M⁻¹v hold the capped terms of the box QP's current answer at the
+    /// current caps (left by a converged joint Newton step for the finish to reuse).
+    capped_memo: Option<f64>,
 }
 
 /// How the search ended.
@@ -134,6 +137,7 @@ impl FastSolver {
             snapshot: vec![Bound::Free; n_m],
             t_last: None,
             t_evaluated: None,
+            capped_memo: None,
         })
     }
 
@@ -152,6 +156,8 @@ impl FastSolver {
     pub fn solve(&mut self, problem: &Problem, out: &mut Solution) -> Result<(), LoadSharingError> {
         problem.validate(self.n_c, self.n_m)?;
         let s = self.settings;
+        // New data: no factor of M from the last problem may be reused.
+        self.qp.begin_problem();
         criterion_weights(s.criterion, problem, &self.f0, self.force_ref, &mut self.w)?;
         for (inv, w) in self.inv_w.iter_mut().zip(&self.w) {
             *inv = 1.0 / w;
@@ -319,6 +325,7 @@ impl FastSolver {
             let h = h0 + dot(&self.v, &self.z);
             let slope_tol = (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * h);
             if g_norm <= tol.torque && slope.abs() <= slope_tol {
+                self.capped_memo = Some(h0);
                 return Some((k + 1, t));
             }
             // A NaN curvature falls back too.
@@ -346,6 +353,7 @@ impl FastSolver {
         tol: &Tolerances,
     ) -> Result<(u32, f64), LoadSharingError> {
         self.t_evaluated = None;
+        self.capped_memo = None;
         let (it, t, level) = self.search_min_max(problem, tol)?;
         let (more, t) = self.finish_min_max(problem, tol, t, level)?;
         self.t_last = Some(t);
@@ -373,22 +381,34 @@ impl FastSolver {
                 *h = t * m;
             }
             if level == Level::Interior {
-                let (_, h0, _) = self.qp.capped_terms(
-                    &Capped {
-                        r: problem.moment_arms.as_slice(),
-                        range: &self.range,
-                        w: &self.w,
-                        hi: &self.hi,
-                        kappa,
-                    },
-                    &mut self.v,
-                );
+                // The joint Newton step that converged left v, M⁻¹v and h₀ of this very answer
+                // and caps (same t): the same values recomputed would be the same bits.
+                let memo = self.capped_memo.take();
+                let h0 = match memo {
+                    Some(h0) => h0,
+                    None => {
+                        self.qp
+                            .capped_terms(
+                                &Capped {
+                                    r: problem.moment_arms.as_slice(),
+                                    range: &self.range,
+                                    w: &self.w,
+                                    hi: &self.hi,
+                                    kappa,
+                                },
+                                &mut self.v,
+                            )
+                            .1
+                    }
+                };
                 let data = min_max_data!(self, problem);
                 if h0 > 0.0 && self.qp.factor(&data) {
                     self.y.copy_from_slice(&self.tau_shift);
                     self.qp.solve_factored(&mut self.y);
-                    self.z.copy_from_slice(&self.v);
-                    self.qp.solve_factored(&mut self.z);
+                    if memo.is_none() {
+                        self.z.copy_from_slice(&self.v);
+                        self.qp.solve_factored(&mut self.z);
+                    }
                     let t_c = (dot(&self.v, &self.y) - kappa) / (dot(&self.v, &self.z) + h0);
                     if t_c.is_finite() {
                         t = t_c.clamp(0.0, 1.0);
