@@ -71,8 +71,8 @@ pub struct FastSolver {
     step: Vec<f64>,
     /// A working set, to see whether the finish changed it.
     snapshot: Vec<Bound>,
-    /// Effort level of the last min–max solve (warm start).
-    t_last: Option<f64>,
+    /// Effort level of the last min–max solve (warm start), and whether it was interior.
+    t_last: Option<(f64, Level)>,
     /// The level of the last [`Self::evaluate_effort`] of this solve, whose box-QP answer is
     /// still in `qp`.
     t_evaluated: Option<f64>,
@@ -356,7 +356,7 @@ impl FastSolver {
         self.capped_memo = None;
         let (it, t, level) = self.search_min_max(problem, tol)?;
         let (more, t) = self.finish_min_max(problem, tol, t, level)?;
-        self.t_last = Some(t);
+        self.t_last = Some((t, level));
         Ok((it + more, t))
     }
 
@@ -467,9 +467,13 @@ impl FastSolver {
             t: 1.0,
             slope: None,
         };
-        let mut t = self.t_last.map_or(1.0, |t| t.clamp(0.0, 1.0));
+        let mut t = self.t_last.map_or(1.0, |(t, _)| t.clamp(0.0, 1.0));
         let mut iterations = 0;
-        if self.t_last.is_some() {
+        // Joint Newton only from an interior level: from a fixed one (t at a bound of [0, 1], or
+        // no muscle capped) its first step leaves [0, 1] or has no curvature while the level
+        // stays fixed, and the search below settles it at its first evaluation — as a cold start
+        // does from t = 1.
+        if let Some((_, Level::Interior)) = self.t_last {
             if let Some((it, t_opt)) = self.joint_newton(problem, tol, t) {
                 return Ok((it, t_opt, Level::Interior));
             }
