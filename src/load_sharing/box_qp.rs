@@ -25,7 +25,7 @@ mod dual_newton;
 mod kernels;
 
 use super::dense::cholesky_solve_in_place;
-pub(crate) use kernels::Capped;
+pub(crate) use kernels::{Capped, shifted_torque};
 
 /// Which bound, if any, holds a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -101,6 +101,8 @@ pub(crate) struct BoxQp {
     m: Vec<f64>,
     /// Whether `m` holds the factor for the free set of `state`.
     factor_valid: bool,
+    /// `state` before an [`Self::evaluate_at`], to see whether the factor survives it.
+    state_before: Vec<Bound>,
     /// Whether the answer is [`Self::polish`]'s first branch — canonical on its working set with
     /// every multiplier agreeing — for the data of the last call, so that polishing again with
     /// the same data would reproduce it bit for bit.
@@ -124,6 +126,7 @@ impl BoxQp {
             warm: false,
             m: vec![0.0; n_c * n_c],
             factor_valid: false,
+            state_before: vec![Bound::Lower; n_m],
             polished: false,
             dual: dual_newton::Workspace::new(n_c, n_m),
             primal: active_set::Workspace::new(n_c, n_m),
@@ -229,6 +232,9 @@ impl BoxQp {
                 *l += s;
             }
         }
+        if self.factor_valid {
+            self.state_before.copy_from_slice(&self.state);
+        }
         let out = kernels::DualOut {
             u: &mut self.u,
             force: &mut self.force,
@@ -239,7 +245,10 @@ impl BoxQp {
         for ((r, &l), &g) in self.reserve.iter_mut().zip(&self.lambda).zip(&self.grad) {
             *r = l / d.w_res + g;
         }
-        self.factor_valid = false;
+        // M depends on the free set only: its factor stays valid if the new point's free set
+        // is the old one (what one Newton step on an unchanged active set leaves).
+        self.factor_valid =
+            self.factor_valid && same_free_set(&self.state_before, &self.state);
         self.polished = false;
         self.warm = true;
         v.grad_norm
@@ -287,6 +296,13 @@ impl BoxQp {
 /// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res (lower triangle, column-major).
 fn form_newton_matrix(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     kernels::newton_matrix(m, d, state);
+}
+
+/// Whether the two working sets free the same forces (then they have the same M).
+fn same_free_set(a: &[Bound], b: &[Bound]) -> bool {
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (*x == Bound::Free) == (*y == Bound::Free))
 }
 
 /// xᵀy.

@@ -14,7 +14,7 @@
 //! a bracket (regula falsi or bisection when it would leave it), and every box QP is
 //! warm-started from the previous one.
 
-use super::box_qp::{Bound, BoxQp, BoxQpData, Capped, Tolerances};
+use super::box_qp::{Bound, BoxQp, BoxQpData, Capped, Tolerances, shifted_torque};
 
 /// The shifted min–max box QP with the current caps `hi`, borrowing the solver's fields one by
 /// one (so that `qp` stays free to borrow mutably).
@@ -96,10 +96,15 @@ struct EffortPoint {
     iterations: u32,
     /// φ'(t) [1].
     slope: f64,
-    /// φ''(t) on the current active set [1].
+    /// φ''(t) on the current active set [1]; NaN (not computed) if [`pushed_to_bound`].
     curvature: f64,
     /// maxᵢ Fᵢ/F_maxᵢ of the box-QP solution [1].
     effort: f64,
+}
+
+/// Whether t sits at a bound of [0, 1] that φ'(t) = `slope` pushes against: the optimal level.
+fn pushed_to_bound(t: f64, slope: f64) -> bool {
+    (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0)
 }
 
 /// Where the min–max search stands on one side of the bracket.
@@ -260,7 +265,10 @@ impl FastSolver {
             },
             &mut self.v,
         );
-        if curvature > 0.0 {
+        // At a bound that φ' pushes against the search stops here and needs no curvature.
+        if pushed_to_bound(t, slope) {
+            curvature = f64::NAN;
+        } else if curvature > 0.0 {
             if !self.qp.factor(&data) {
                 return Err(LoadSharingError::NotConverged {
                     solver: "fast min-max Newton matrix",
@@ -447,17 +455,15 @@ impl FastSolver {
         problem: &Problem,
         tol: &Tolerances,
     ) -> Result<(u32, f64, Level), LoadSharingError> {
-        let n_c = self.n_c;
-        let r = problem.moment_arms.as_slice();
-        self.tau_shift.copy_from_slice(problem.tau.as_slice());
-        for i in 0..self.n_m {
-            let lo = problem.f_min[i];
-            self.range[i] = problem.f_max[i] - lo;
-            if lo != 0.0 {
-                for (tj, a) in self.tau_shift.iter_mut().zip(&r[i * n_c..(i + 1) * n_c]) {
-                    *tj -= a * lo;
-                }
-            }
+        let f_min = problem.f_min.as_slice();
+        shifted_torque(
+            problem.moment_arms.as_slice(),
+            problem.tau.as_slice(),
+            f_min,
+            &mut self.tau_shift,
+        );
+        for ((dr, &hi), &lo) in self.range.iter_mut().zip(problem.f_max.iter()).zip(f_min) {
+            *dr = hi - lo;
         }
         let mut lo = End {
             t: 0.0,
@@ -488,7 +494,7 @@ impl FastSolver {
             // resolution (where reserves dominate, φ'' is of order w_res and φ' is only known to
             // round-off), or at a bound of [0, 1] that φ' pushes against.
             let kappa = 1.0 / self.settings.min_max_regularization;
-            if (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0) {
+            if pushed_to_bound(t, slope) {
                 return Ok((iterations, t, Level::Fixed));
             }
             if slope.abs() <= (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * p.curvature)

@@ -283,6 +283,41 @@ fn capped_dynamic(
     (slope, curvature, effort)
 }
 
+/// `out` = τ − Σᵢ Rᵢ·F_minᵢ, subtracting muscle by muscle in order and skipping F_minᵢ = 0: the
+/// torque left to the shifted forces F − F_min of the min–max problem [N·m].
+pub(crate) fn shifted_torque(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
+    by_size!(
+        tau.len(),
+        shifted_fixed,
+        shifted_dynamic,
+        (r, tau, f_min, out)
+    )
+}
+
+fn shifted_fixed<const N: usize>(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
+    let (cols, _) = r.as_chunks::<N>();
+    let mut acc: [f64; N] = tau.try_into().expect("τ has n_coord entries");
+    for (col, &lo) in cols.iter().zip(f_min) {
+        if lo != 0.0 {
+            for j in 0..N {
+                acc[j] -= col[j] * lo;
+            }
+        }
+    }
+    out.copy_from_slice(&acc);
+}
+
+fn shifted_dynamic(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
+    out.copy_from_slice(tau);
+    for (col, &lo) in r.chunks_exact(tau.len()).zip(f_min) {
+        if lo != 0.0 {
+            for (o, a) in out.iter_mut().zip(col) {
+                *o -= a * lo;
+            }
+        }
+    }
+}
+
 /// τ' = τ − Σ_fixed Rᵢ Fᵢ, the torque left to the free forces.
 pub(super) fn fixed_rhs(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
     by_size!(
