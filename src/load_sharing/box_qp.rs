@@ -247,8 +247,7 @@ impl BoxQp {
         }
         // M depends on the free set only: its factor stays valid if the new point's free set
         // is the old one (what one Newton step on an unchanged active set leaves).
-        self.factor_valid =
-            self.factor_valid && same_free_set(&self.state_before, &self.state);
+        self.factor_valid = self.factor_valid && same_free_set(&self.state_before, &self.state);
         self.polished = false;
         self.warm = true;
         v.grad_norm

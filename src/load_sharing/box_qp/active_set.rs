@@ -267,16 +267,16 @@ impl BoxQp {
     /// free force's Rᵢᵀλ/wᵢ lies outside its box by more than `tol` [N] (the working set is then
     /// not optimal and the clip would break λ = w_res·r).
     pub(super) fn canonical(&mut self, d: &BoxQpData, tol: f64) -> bool {
-        for (i, s) in self.state.iter_mut().enumerate() {
-            let (lo, hi) = (d.lo[i], d.hi[i]);
+        let bounds = d.lo.iter().zip(d.hi);
+        for ((s, f), (&lo, &hi)) in self.state.iter_mut().zip(&mut self.force).zip(bounds) {
             if hi <= lo && *s == Bound::Free {
                 // A pinned force is fixed; the factor, if it counted it free, is stale.
                 *s = Bound::Lower;
                 self.factor_valid = false;
             }
             match *s {
-                Bound::Lower => self.force[i] = lo,
-                Bound::Upper => self.force[i] = if hi <= lo { lo } else { hi },
+                Bound::Lower => *f = lo,
+                Bound::Upper => *f = if hi <= lo { lo } else { hi },
                 Bound::Free => {}
             }
         }
@@ -298,15 +298,20 @@ impl BoxQp {
     /// Whether the fixed forces' multipliers all have the right sign (natural residual within
     /// `tol` [N], less a round-off allowance) at the current answer.
     pub(super) fn multipliers_agree(&self, d: &BoxQpData, tol: f64) -> bool {
-        (0..self.n_m).all(|i| {
-            let g = d.w[i] * self.force[i] - self.u[i];
-            let wrong = match self.state[i] {
-                Bound::Lower if d.hi[i] > d.lo[i] => -g,
-                Bound::Upper if d.hi[i] > d.lo[i] => g,
-                _ => return true,
-            };
-            (wrong - ROUND_OFF * (self.u[i].abs() + (d.w[i] * self.force[i]).abs())) * d.inv_w[i]
-                <= tol
-        })
+        let bounds = d.lo.iter().zip(d.hi);
+        let weights = d.w.iter().zip(d.inv_w);
+        let answer = self.state.iter().zip(self.force.iter().zip(&self.u));
+        bounds
+            .zip(weights)
+            .zip(answer)
+            .all(|(((&lo, &hi), (&w, &inv_w)), (&s, (&f, &u)))| {
+                let g = w * f - u;
+                let wrong = match s {
+                    Bound::Lower if hi > lo => -g,
+                    Bound::Upper if hi > lo => g,
+                    _ => return true,
+                };
+                (wrong - ROUND_OFF * (u.abs() + (w * f).abs())) * inv_w <= tol
+            })
     }
 }
