@@ -144,6 +144,41 @@ fn a_warm_started_sequence_matches_clarabel_and_cold_starts_bit_for_bit() {
     }
 }
 
+/// The saturated regime: the torques exceed what the muscles can give, the reserves carry the
+/// rest and min–max sits at t = 1 step after step — where the warm start checks the previous
+/// working set first and skips the joint Newton step on (λ, t). Warm and cold starts must still
+/// agree bit for bit, and the answer must meet the KKT conditions.
+#[test]
+fn a_warm_started_saturated_sequence_matches_cold_starts_bit_for_bit() {
+    for criterion in CRITERIA {
+        let (base, f0) = neck_problem(6, Demand::Excessive, 11);
+        let s = settings(criterion);
+        let mut warm = FastSolver::new(6, &f0, s).unwrap();
+        let mut cold = FastSolver::new(6, &f0, s).unwrap();
+        let mut p = base.clone();
+        let (mut a, mut b) = (Solution::new(6, 72), Solution::new(6, 72));
+        for k in (0..2000).step_by(10) {
+            sequence_step(&base, k, &mut p);
+            warm.solve(&p, &mut a).unwrap();
+            cold.reset();
+            cold.solve(&p, &mut b).unwrap();
+            assert_eq!(a.force, b.force, "{criterion:?} step {k}: forces differ");
+            assert_eq!(a.reserve, b.reserve, "{criterion:?} step {k}");
+            assert_eq!(a.effort, b.effort, "{criterion:?} step {k}");
+            if k % 200 == 0 {
+                let (kkt, engaged) = fast_kkt(&p, &f0, s, &a);
+                assert!(
+                    kkt < if engaged { 1e-6 } else { 1e-9 },
+                    "{criterion:?} step {k}: KKT {kkt}"
+                );
+            }
+        }
+        if criterion == Criterion::MinMaxEffort {
+            assert_eq!(a.effort, 1.0, "the sequence should saturate");
+        }
+    }
+}
+
 fn arbitrary_criterion() -> impl Strategy<Value = Criterion> {
     prop::sample::select(CRITERIA.to_vec())
 }
