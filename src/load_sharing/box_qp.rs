@@ -15,6 +15,10 @@
 //!    dual is nearly piecewise linear and Newton steps stall at its kinks — and terminates
 //!    finitely in every regime.
 //!
+//! A warm solve first checks the working set at hand (usually the previous step's) with one
+//! subproblem — [`BoxQp::canonical`] and the multipliers' signs — and only if it is not optimal
+//! runs the two methods, from the warm λ.
+//!
 //! The dual method's working set always goes through the active-set method at the end: when it is
 //! optimal that is a single subproblem whose answer depends on the problem and the working set
 //! only, so a warm start (from the previous step) and a cold one give bit-identical answers. The
