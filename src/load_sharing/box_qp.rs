@@ -15,6 +15,10 @@
 //!    dual is nearly piecewise linear and Newton steps stall at its kinks — and terminates
 //!    finitely in every regime.
 //!
+//! A warm solve first checks the working set at hand (usually the previous step's) with one
+//! subproblem — [`BoxQp::canonical`] and the multipliers' signs — and only if it is not optimal
+//! runs the two methods, from the warm λ.
+//!
 //! The dual method's working set always goes through the active-set method at the end: when it is
 //! optimal that is a single subproblem whose answer depends on the problem and the working set
 //! only, so a warm start (from the previous step) and a cold one give bit-identical answers. The
@@ -25,6 +29,7 @@ mod dual_newton;
 mod kernels;
 
 use super::dense::cholesky_solve_in_place;
+pub(crate) use kernels::{Capped, shifted_torque};
 
 /// Which bound, if any, holds a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -88,6 +93,8 @@ pub(crate) struct BoxQp {
     force: Vec<f64>,
     state: Vec<Bound>,
     lambda: Vec<f64>,
+    /// The warm λ, kept while the warm working set is checked.
+    lambda_start: Vec<f64>,
     u: Vec<f64>,
     reserve: Vec<f64>,
     /// The equality residual g = τ − R·F − λ/w_res at the answer (dual method).
@@ -98,6 +105,12 @@ pub(crate) struct BoxQp {
     m: Vec<f64>,
     /// Whether `m` holds the factor for the free set of `state`.
     factor_valid: bool,
+    /// `state` before an [`Self::evaluate_at`], to see whether the factor survives it.
+    state_before: Vec<Bound>,
+    /// Whether the answer is [`Self::polish`]'s first branch — canonical on its working set with
+    /// every multiplier agreeing — for the data of the last call, so that polishing again with
+    /// the same data would reproduce it bit for bit.
+    polished: bool,
     dual: dual_newton::Workspace,
     primal: active_set::Workspace,
 }
@@ -110,15 +123,26 @@ impl BoxQp {
             force: vec![0.0; n_m],
             state: vec![Bound::Lower; n_m],
             lambda: vec![0.0; n_c],
+            lambda_start: vec![0.0; n_c],
             u: vec![0.0; n_m],
             reserve: vec![0.0; n_c],
             grad: vec![0.0; n_c],
             warm: false,
             m: vec![0.0; n_c * n_c],
             factor_valid: false,
+            state_before: vec![Bound::Lower; n_m],
+            polished: false,
             dual: dual_newton::Workspace::new(n_c, n_m),
             primal: active_set::Workspace::new(n_c, n_m),
         }
+    }
+
+    /// Marks the start of a new problem (new R or weights): a factor of M or a polished answer
+    /// left from the last one is stale. Within one problem only τ and the bounds may change
+    /// between calls, and M depends on neither.
+    pub(crate) fn begin_problem(&mut self) {
+        self.factor_valid = false;
+        self.polished = false;
     }
 
     /// Forgets the warm start.
@@ -141,11 +165,6 @@ impl BoxQp {
         &self.force
     }
 
-    /// (Rᵀλ)ᵢ at the last solve.
-    pub(crate) fn u(&self) -> &[f64] {
-        &self.u
-    }
-
     /// Which bound holds each force at the last solve.
     pub(crate) fn state(&self) -> &[Bound] {
         &self.state
@@ -153,7 +172,19 @@ impl BoxQp {
 
     /// Solves the box QP; returns the iterations of both methods together.
     pub(crate) fn solve(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
-        if !self.warm {
+        self.polished = false;
+        if self.warm {
+            // From one millisecond to the next the working set at hand (the previous answer's,
+            // or the clip at the warm λ) is usually still optimal: one subproblem on it checks
+            // that, cheaper than the first Newton step. If it is not, the dual method starts
+            // from the warm λ as if this check had not been made.
+            self.lambda_start.copy_from_slice(&self.lambda);
+            if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
+                self.polished = true;
+                return Ok(1);
+            }
+            self.lambda.copy_from_slice(&self.lambda_start);
+        } else {
             self.lambda.fill(0.0);
         }
         let budget = DUAL_ITERATIONS.min(tol.max_iterations);
@@ -174,8 +205,10 @@ impl BoxQp {
     /// [`Self::canonical`]'s, a function of the problem and the final working set alone — not of
     /// the path that found it — so warm and cold starts give bit-identical results.
     pub(crate) fn polish(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
+        self.polished = false;
         if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
             self.warm = true;
+            self.polished = true;
             return Ok(1);
         }
         let it = self
@@ -203,6 +236,9 @@ impl BoxQp {
                 *l += s;
             }
         }
+        if self.factor_valid {
+            self.state_before.copy_from_slice(&self.state);
+        }
         let out = kernels::DualOut {
             u: &mut self.u,
             force: &mut self.force,
@@ -213,14 +249,29 @@ impl BoxQp {
         for ((r, &l), &g) in self.reserve.iter_mut().zip(&self.lambda).zip(&self.grad) {
             *r = l / d.w_res + g;
         }
-        self.factor_valid = false;
+        // M depends on the free set only: its factor stays valid if the new point's free set
+        // is the old one (what one Newton step on an unchanged active set leaves).
+        self.factor_valid = self.factor_valid && same_free_set(&self.state_before, &self.state);
+        self.polished = false;
         self.warm = true;
         v.grad_norm
+    }
+
+    /// Whether [`Self::polish`] with the data of the last call would return its answer unchanged
+    /// (in one iteration): the caller may then skip it, if the data are the same.
+    pub(crate) fn is_polished(&self) -> bool {
+        self.polished
     }
 
     /// The equality residual g = τ − R·F − λ/w_res at the answer [N·m].
     pub(crate) fn equality_residual(&self) -> &[f64] {
         &self.grad
+    }
+
+    /// The min–max terms of the answer's capped muscles, see [`kernels::capped_terms`]:
+    /// (φ'(t), h₀, largest effort), v into `v`.
+    pub(crate) fn capped_terms(&self, c: &Capped, v: &mut [f64]) -> (f64, f64, f64) {
+        kernels::capped_terms(c, &self.u, &self.state, &self.force, v)
     }
 
     /// Forms and factors M over the forces marked Free in `state`.
@@ -248,6 +299,13 @@ impl BoxQp {
 /// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res (lower triangle, column-major).
 fn form_newton_matrix(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     kernels::newton_matrix(m, d, state);
+}
+
+/// Whether the two working sets free the same forces (then they have the same M).
+fn same_free_set(a: &[Bound], b: &[Bound]) -> bool {
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (*x == Bound::Free) == (*y == Bound::Free))
 }
 
 /// xᵀy.

@@ -14,7 +14,7 @@
 //! a bracket (regula falsi or bisection when it would leave it), and every box QP is
 //! warm-started from the previous one.
 
-use super::box_qp::{Bound, BoxQp, BoxQpData, Tolerances};
+use super::box_qp::{Bound, BoxQp, BoxQpData, Capped, Tolerances, shifted_torque};
 
 /// The shifted min–max box QP with the current caps `hi`, borrowing the solver's fields one by
 /// one (so that `qp` stays free to borrow mutably).
@@ -71,8 +71,14 @@ pub struct FastSolver {
     step: Vec<f64>,
     /// A working set, to see whether the finish changed it.
     snapshot: Vec<Bound>,
-    /// Effort level of the last min–max solve (warm start).
-    t_last: Option<f64>,
+    /// Effort level of the last min–max solve (warm start), and whether it was interior.
+    t_last: Option<(f64, Level)>,
+    /// The level of the last [`Self::evaluate_effort`] of this solve, whose box-QP answer is
+    /// still in `qp`.
+    t_evaluated: Option<f64>,
+    /// h₀ when `v` and `z` = M⁻¹v hold the capped terms of the box QP's current answer at the
+    /// current caps (left by a converged joint Newton step for the finish to reuse).
+    capped_memo: Option<f64>,
 }
 
 /// How the search ended.
@@ -90,10 +96,15 @@ struct EffortPoint {
     iterations: u32,
     /// φ'(t) [1].
     slope: f64,
-    /// φ''(t) on the current active set [1].
+    /// φ''(t) on the current active set [1]; NaN (not computed) if [`pushed_to_bound`].
     curvature: f64,
     /// maxᵢ Fᵢ/F_maxᵢ of the box-QP solution [1].
     effort: f64,
+}
+
+/// Whether t sits at a bound of [0, 1] that φ'(t) = `slope` pushes against: the optimal level.
+fn pushed_to_bound(t: f64, slope: f64) -> bool {
+    (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0)
 }
 
 /// Where the min–max search stands on one side of the bracket.
@@ -130,6 +141,8 @@ impl FastSolver {
             step: vec![0.0; n_coord],
             snapshot: vec![Bound::Free; n_m],
             t_last: None,
+            t_evaluated: None,
+            capped_memo: None,
         })
     }
 
@@ -148,6 +161,8 @@ impl FastSolver {
     pub fn solve(&mut self, problem: &Problem, out: &mut Solution) -> Result<(), LoadSharingError> {
         problem.validate(self.n_c, self.n_m)?;
         let s = self.settings;
+        // New data: no factor of M from the last problem may be reused.
+        self.qp.begin_problem();
         criterion_weights(s.criterion, problem, &self.f0, self.force_ref, &mut self.w)?;
         for (inv, w) in self.inv_w.iter_mut().zip(&self.w) {
             *inv = 1.0 / w;
@@ -187,8 +202,8 @@ impl FastSolver {
         };
         // Min–max solved for F' = F − F_min.
         let shift = t.is_some();
-        for (i, f) in out.force.iter_mut().enumerate() {
-            *f = self.qp.force()[i] + if shift { f_min[i] } else { 0.0 };
+        for ((f, &x), &lo) in out.force.iter_mut().zip(self.qp.force()).zip(f_min) {
+            *f = x + if shift { lo } else { 0.0 };
         }
         out.multiplier
             .as_mut_slice()
@@ -237,18 +252,23 @@ impl FastSolver {
                 iterations: e.iterations,
                 residual: e.residual,
             })?;
+        self.t_evaluated = Some(t);
         // φ'(t) = 1/ε − Σ_U μᵢ ΔFᵢ and φ''(t) = Σ_U wᵢ ΔFᵢ² + vᵀ M⁻¹ v on this active set.
         let kappa = 1.0 / self.settings.min_max_regularization;
-        let (slope, mut curvature, effort) = capped_terms(
-            &self.qp,
-            problem.moment_arms.as_slice(),
-            &self.range,
-            &self.w,
-            &self.hi,
-            kappa,
+        let (slope, mut curvature, effort) = self.qp.capped_terms(
+            &Capped {
+                r: problem.moment_arms.as_slice(),
+                range: &self.range,
+                w: &self.w,
+                hi: &self.hi,
+                kappa,
+            },
             &mut self.v,
         );
-        if curvature > 0.0 {
+        // At a bound that φ' pushes against the search stops here and needs no curvature.
+        if pushed_to_bound(t, slope) {
+            curvature = f64::NAN;
+        } else if curvature > 0.0 {
             if !self.qp.factor(&data) {
                 return Err(LoadSharingError::NotConverged {
                     solver: "fast min-max Newton matrix",
@@ -293,13 +313,14 @@ impl FastSolver {
             };
             let step = if stepped { Some(&self.step[..]) } else { None };
             let g_norm = self.qp.evaluate_at(&data, step);
-            let (slope, h0, _) = capped_terms(
-                &self.qp,
-                problem.moment_arms.as_slice(),
-                &self.range,
-                &self.w,
-                &self.hi,
-                kappa,
+            let (slope, h0, _) = self.qp.capped_terms(
+                &Capped {
+                    r: problem.moment_arms.as_slice(),
+                    range: &self.range,
+                    w: &self.w,
+                    hi: &self.hi,
+                    kappa,
+                },
                 &mut self.v,
             );
             if !self.qp.factor(&data) {
@@ -312,6 +333,7 @@ impl FastSolver {
             let h = h0 + dot(&self.v, &self.z);
             let slope_tol = (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * h);
             if g_norm <= tol.torque && slope.abs() <= slope_tol {
+                self.capped_memo = Some(h0);
                 return Some((k + 1, t));
             }
             // A NaN curvature falls back too.
@@ -338,9 +360,11 @@ impl FastSolver {
         problem: &Problem,
         tol: &Tolerances,
     ) -> Result<(u32, f64), LoadSharingError> {
+        self.t_evaluated = None;
+        self.capped_memo = None;
         let (it, t, level) = self.search_min_max(problem, tol)?;
         let (more, t) = self.finish_min_max(problem, tol, t, level)?;
-        self.t_last = Some(t);
+        self.t_last = Some((t, level));
         Ok((it + more, t))
     }
 
@@ -365,21 +389,34 @@ impl FastSolver {
                 *h = t * m;
             }
             if level == Level::Interior {
-                let (_, h0, _) = capped_terms(
-                    &self.qp,
-                    problem.moment_arms.as_slice(),
-                    &self.range,
-                    &self.w,
-                    &self.hi,
-                    kappa,
-                    &mut self.v,
-                );
+                // The joint Newton step that converged left v, M⁻¹v and h₀ of this very answer
+                // and caps (same t): the same values recomputed would be the same bits.
+                let memo = self.capped_memo.take();
+                let h0 = match memo {
+                    Some(h0) => h0,
+                    None => {
+                        self.qp
+                            .capped_terms(
+                                &Capped {
+                                    r: problem.moment_arms.as_slice(),
+                                    range: &self.range,
+                                    w: &self.w,
+                                    hi: &self.hi,
+                                    kappa,
+                                },
+                                &mut self.v,
+                            )
+                            .1
+                    }
+                };
                 let data = min_max_data!(self, problem);
                 if h0 > 0.0 && self.qp.factor(&data) {
                     self.y.copy_from_slice(&self.tau_shift);
                     self.qp.solve_factored(&mut self.y);
-                    self.z.copy_from_slice(&self.v);
-                    self.qp.solve_factored(&mut self.z);
+                    if memo.is_none() {
+                        self.z.copy_from_slice(&self.v);
+                        self.qp.solve_factored(&mut self.z);
+                    }
                     let t_c = (dot(&self.v, &self.y) - kappa) / (dot(&self.v, &self.z) + h0);
                     if t_c.is_finite() {
                         t = t_c.clamp(0.0, 1.0);
@@ -388,6 +425,12 @@ impl FastSolver {
                 for (h, m) in self.hi.iter_mut().zip(&self.range) {
                     *h = t * m;
                 }
+            }
+            if level == Level::Fixed && self.t_evaluated == Some(t) && self.qp.is_polished() {
+                // The search's last box QP, at this very t, is already polished: polishing it
+                // again would reproduce it bit for bit, in one iteration.
+                iterations += 1;
+                break;
             }
             self.snapshot.copy_from_slice(self.qp.state());
             let data = min_max_data!(self, problem);
@@ -412,17 +455,15 @@ impl FastSolver {
         problem: &Problem,
         tol: &Tolerances,
     ) -> Result<(u32, f64, Level), LoadSharingError> {
-        let n_c = self.n_c;
-        let r = problem.moment_arms.as_slice();
-        self.tau_shift.copy_from_slice(problem.tau.as_slice());
-        for i in 0..self.n_m {
-            let lo = problem.f_min[i];
-            self.range[i] = problem.f_max[i] - lo;
-            if lo != 0.0 {
-                for (tj, a) in self.tau_shift.iter_mut().zip(&r[i * n_c..(i + 1) * n_c]) {
-                    *tj -= a * lo;
-                }
-            }
+        let f_min = problem.f_min.as_slice();
+        shifted_torque(
+            problem.moment_arms.as_slice(),
+            problem.tau.as_slice(),
+            f_min,
+            &mut self.tau_shift,
+        );
+        for ((dr, &hi), &lo) in self.range.iter_mut().zip(problem.f_max.iter()).zip(f_min) {
+            *dr = hi - lo;
         }
         let mut lo = End {
             t: 0.0,
@@ -432,9 +473,13 @@ impl FastSolver {
             t: 1.0,
             slope: None,
         };
-        let mut t = self.t_last.map_or(1.0, |t| t.clamp(0.0, 1.0));
+        let mut t = self.t_last.map_or(1.0, |(t, _)| t.clamp(0.0, 1.0));
         let mut iterations = 0;
-        if self.t_last.is_some() {
+        // Joint Newton only from an interior level: from a fixed one (t at a bound of [0, 1], or
+        // no muscle capped) its first step leaves [0, 1] or has no curvature while the level
+        // stays fixed, and the search below settles it at its first evaluation — as a cold start
+        // does from t = 1.
+        if let Some((_, Level::Interior)) = self.t_last {
             if let Some((it, t_opt)) = self.joint_newton(problem, tol, t) {
                 return Ok((it, t_opt, Level::Interior));
             }
@@ -449,7 +494,7 @@ impl FastSolver {
             // resolution (where reserves dominate, φ'' is of order w_res and φ' is only known to
             // round-off), or at a bound of [0, 1] that φ' pushes against.
             let kappa = 1.0 / self.settings.min_max_regularization;
-            if (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0) {
+            if pushed_to_bound(t, slope) {
                 return Ok((iterations, t, Level::Fixed));
             }
             if slope.abs() <= (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * p.curvature)
@@ -516,39 +561,4 @@ impl FastSolver {
             residual: hi.t - lo.t,
         })
     }
-}
-
-/// φ'(t) = κ − Σ_U μᵢ ΔFᵢ, the curvature part Σ_U wᵢ ΔFᵢ² and v = Σ_U Rᵢ ΔFᵢ (into `v`) over
-/// the capped muscles U of the box QP's answer, and the largest effort reached.
-fn capped_terms(
-    qp: &BoxQp,
-    r: &[f64],
-    range: &[f64],
-    w: &[f64],
-    hi: &[f64],
-    kappa: f64,
-    v: &mut [f64],
-) -> (f64, f64, f64) {
-    let n_c = v.len();
-    let (u, state, force) = (qp.u(), qp.state(), qp.force());
-    let (mut slope, mut curvature, mut effort) = (kappa, 0.0, 0.0f64);
-    v.fill(0.0);
-    for (i, col) in r.chunks_exact(n_c).enumerate() {
-        let dr = range[i];
-        if dr <= 0.0 {
-            continue;
-        }
-        effort = effort.max(force[i] / dr);
-        // Capped: at the cap t·ΔF with the gradient pushing up (also when t = 0 pins the force
-        // at F_min = cap, where the working set calls it fixed at the lower bound).
-        let mu = u[i] - w[i] * hi[i];
-        if state[i] != Bound::Free && force[i] >= hi[i] && mu > 0.0 {
-            slope -= mu * dr;
-            curvature += w[i] * dr * dr;
-            for (vj, a) in v.iter_mut().zip(col) {
-                *vj += a * dr;
-            }
-        }
-    }
-    (slope, curvature, effort)
 }
