@@ -49,6 +49,14 @@ pub struct Coupling {
     pub c: DMatrix<f64>,
     /// Nonzeros of C as (full row, reduced column, value).
     pub entries: Vec<(usize, usize, f64)>,
+    /// `Cᵀ M C` as sums over products of entries, for the lower triangle only (M and `Cᵀ M C`
+    /// are symmetric): `reduced_terms[k] = (a, b, end)` says that
+    /// `M_r[a, b] = Σ w · M[i, j]` over `(index, w)` in `product_terms[previous end..end]`,
+    /// `w = C[i, a]·C[j, b]`, in the order of a double loop over `entries`. `index` is the
+    /// position of the lower-triangle entry `M[max(i, j), min(i, j)]` in M's column-major
+    /// storage, so only the lower triangle of M is read.
+    reduced_terms: Vec<(usize, usize, usize)>,
+    product_terms: Vec<(usize, f64)>,
 }
 
 #[derive(Clone, Copy)]
@@ -128,12 +136,28 @@ impl Coupling {
                 }
             }
         }
+        let mut reduced_terms = Vec::new();
+        let mut product_terms = Vec::new();
+        for a in 0..nr {
+            for b in 0..=a {
+                for &(i, ea, ca) in &entries {
+                    for &(j, eb, cb) in &entries {
+                        if (ea, eb) == (a, b) {
+                            product_terms.push((i.max(j) + i.min(j) * n, ca * cb));
+                        }
+                    }
+                }
+                reduced_terms.push((a, b, product_terms.len()));
+            }
+        }
         Ok(Coupling {
             roles,
             independent,
             q0,
             c,
             entries,
+            reduced_terms,
+            product_terms,
         })
     }
 
@@ -194,7 +218,9 @@ impl Coupling {
         Ok(())
     }
 
-    /// `M_red = Cᵀ M_full C`.
+    /// `M_red = Cᵀ M_full C` for a symmetric `M_full`: only the lower triangle of `M_full` is read
+    /// (its entries between coupled coordinates), and `M_red`'s lower triangle is computed and
+    /// mirrored.
     pub fn reduce_matrix(
         &self,
         m_full: &DMatrix<f64>,
@@ -204,11 +230,16 @@ impl Coupling {
         check_len("m_full columns", m_full.ncols(), self.n_full())?;
         check_len("m_red rows", m_red.nrows(), self.n_reduced())?;
         check_len("m_red columns", m_red.ncols(), self.n_reduced())?;
-        m_red.fill(0.0);
-        for &(i, a, ca) in &self.entries {
-            for &(j, b, cb) in &self.entries {
-                m_red[(a, b)] += ca * cb * m_full[(i, j)];
+        let m = m_full.as_slice();
+        let mut begin = 0;
+        for &(a, b, end) in &self.reduced_terms {
+            let mut sum = 0.0;
+            for &(index, w) in &self.product_terms[begin..end] {
+                sum += w * m[index];
             }
+            m_red[(a, b)] = sum;
+            m_red[(b, a)] = sum;
+            begin = end;
         }
         Ok(())
     }

@@ -9,7 +9,7 @@ use crate::spatial::SpatialForce;
 
 use super::cholesky::{cholesky_in_place, cholesky_solve_in_place};
 use super::coupling::{Coupling, CouplingMode};
-use super::crba::crba_core;
+use super::crba::{CrbaPlan, crba_core};
 use super::kinematics::{ensure_positions, ensure_velocities};
 use super::rnea::rnea_core;
 use super::workspace::{DynamicsWorkspace, check_len};
@@ -30,8 +30,9 @@ pub struct ReducedDynamics {
     /// `q̈_full = C q̈_r` of the last solve [rad/s² or m/s²].
     pub qdd_full: Vec<f64>,
     zeros: Vec<f64>,
-    /// Coordinates with a nonzero row of C (the only mass-matrix entries `Cᵀ M C` reads).
-    active: Vec<bool>,
+    /// CRBA restricted to the coordinates with a nonzero row of C (the only mass-matrix entries
+    /// `Cᵀ M C` reads).
+    plan: CrbaPlan,
 }
 
 impl ReducedDynamics {
@@ -44,7 +45,7 @@ impl ReducedDynamics {
             active[i] = true;
         }
         Ok(ReducedDynamics {
-            active,
+            plan: CrbaPlan::new(model, |c| active[c]),
             coupling,
             mass_reduced: DMatrix::zeros(nr, nr),
             factor: DMatrix::zeros(nr, nr),
@@ -108,7 +109,7 @@ impl ReducedDynamics {
 
     /// `M_r = Cᵀ M C` at the positions in `ws` into `mass_reduced`, and its Cholesky factor.
     fn factor_mass_matrix(&mut self, ws: &mut DynamicsWorkspace) -> Result<(), DynamicsError> {
-        crba_core(ws, Some(&self.active));
+        crba_core(ws, Some(&self.plan));
         self.coupling
             .reduce_matrix(&ws.mass_matrix, &mut self.mass_reduced)?;
         self.factor.copy_from(&self.mass_reduced);

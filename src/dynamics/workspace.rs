@@ -8,6 +8,7 @@ use crate::spatial::{SpatialForce, SpatialInertia, SpatialMotion, Transform};
 
 use super::DynamicsError;
 use super::bushing::BushingModel;
+use super::crba::CrbaPlan;
 use super::joint::{JointKinematics, JointModel};
 
 /// Tree description and scratch memory of the multibody algorithms.
@@ -50,9 +51,12 @@ pub struct DynamicsWorkspace {
     pub joint_force: Vec<SpatialForce>,
 
     // ---- valid after crba ----
-    /// Joint-space mass matrix over all coordinates [kg·m² / kg].
+    /// Joint-space mass matrix over all coordinates [kg·m² / kg] (whole after `crba`; forward
+    /// dynamics writes only its lower triangle between the coordinates the coupling uses).
     pub mass_matrix: DMatrix<f64>,
     pub(crate) composite: Vec<SpatialInertia>,
+    /// The CRBA plan with every coordinate active (for [`super::crba`]).
+    pub(crate) crba_all: CrbaPlan,
 
     // ---- valid after bushing_forces ----
     /// Bushing wrench on every body, ground coordinates about the ground origin [N·m, N].
@@ -181,6 +185,7 @@ impl DynamicsWorkspace {
             joint_force: vec![SpatialForce::zero(); nj],
             mass_matrix: DMatrix::zeros(nc, nc),
             composite: vec![SpatialInertia::zero(); nb],
+            crba_all: CrbaPlan::new(model, |_| true),
             bushing_wrench: vec![SpatialForce::zero(); nb],
             subtree_wrench: vec![SpatialForce::zero(); nb],
             q_cache: vec![0.0; nc],
