@@ -503,3 +503,65 @@ fn bushings_resist_small_rotations_with_their_stiffness() {
         -27.5 * angle
     );
 }
+
+#[test]
+fn a_second_rnea_at_the_same_state_equals_a_fresh_one_exactly() {
+    // rnea reuses the velocity products of the previous call at the same (q, q̇, ω_seat); the
+    // result must be bit-for-bit what a fresh workspace computes, and a change of ω must not
+    // reuse them.
+    let model = model();
+    let rd = ReducedDynamics::new(&model, CouplingMode::Coupled).unwrap();
+    let cp = &rd.coupling;
+    let n = model.coordinates.len();
+    let mut rng = Rng::new(21);
+    let base = |w: f64| BaseMotion {
+        angular_velocity: Vector3::new(0.1, w, 0.5),
+        angular_acceleration: Vector3::new(1.0, 0.0, -2.0),
+        specific_force: Vector3::new(5.0, 7.5 * G, -3.0),
+    };
+    let (mut q, mut qd, mut qdd1, mut qdd2) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    cp.expand_positions(&random_pose(&model, &rd, &mut rng), &mut q)
+        .unwrap();
+    cp.expand_rates(&rng.vec(6, -3.0, 3.0), &mut qd).unwrap();
+    cp.expand_rates(&rng.vec(6, -30.0, 30.0), &mut qdd1)
+        .unwrap();
+    cp.expand_rates(&rng.vec(6, -30.0, 30.0), &mut qdd2)
+        .unwrap();
+    let f_ext: Vec<SpatialForce> = (0..model.bodies.len())
+        .map(|_| {
+            let m = rng.vec(3, -1.0, 1.0);
+            SpatialForce::new(Vector3::from_column_slice(&m), Vector3::new(0.0, 2.0, -1.0))
+        })
+        .collect();
+    let mut ws = DynamicsWorkspace::new(&model).unwrap();
+    let (mut t1, mut t2) = (vec![0.0; n], vec![0.0; n]);
+    for w in [-0.3, -0.3, 0.7] {
+        rnea(&model, &q, &qd, &qdd1, &base(w), None, &mut ws, &mut t1).unwrap();
+        rnea(
+            &model,
+            &q,
+            &qd,
+            &qdd2,
+            &base(w),
+            Some(&f_ext),
+            &mut ws,
+            &mut t1,
+        )
+        .unwrap();
+        let mut fresh = DynamicsWorkspace::new(&model).unwrap();
+        rnea(
+            &model,
+            &q,
+            &qd,
+            &qdd2,
+            &base(w),
+            Some(&f_ext),
+            &mut fresh,
+            &mut t2,
+        )
+        .unwrap();
+        assert_eq!(t1, t2, "ω_y = {w}");
+        assert_eq!(ws.joint_force, fresh.joint_force);
+    }
+}

@@ -46,6 +46,7 @@ pub(crate) fn ensure_positions(ws: &mut DynamicsWorkspace, q: &[f64]) {
         return;
     }
     ws.velocities_valid = false;
+    ws.velocity_products_omega = None;
     for j in 0..ws.joints.len() {
         let joint = &ws.joints[j];
         let k = &mut ws.joint_kinematics[j];
@@ -66,6 +67,7 @@ pub(crate) fn ensure_velocities(ws: &mut DynamicsWorkspace, q: &[f64], qd: &[f64
     if ws.velocities_valid && ws.qd_cache.as_slice() == qd {
         return;
     }
+    ws.velocity_products_omega = None;
     ws.v_body[0] = SpatialMotion::zero();
     for j in 0..ws.joints.len() {
         let joint = &ws.joints[j];

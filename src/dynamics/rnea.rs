@@ -54,28 +54,41 @@ pub(crate) fn rnea_core(
     f_ext: Option<&[SpatialForce]>,
     tau: &mut [f64],
 ) {
+    // The velocity recursion and the velocity products do not depend on q̈ or the external
+    // wrenches: reuse them if the last call was at the same (q, q̇) and seat angular velocity.
+    let reuse = ws.velocity_products_omega == Some(base.angular_velocity);
     ws.v_inertial[0] = SpatialMotion::new(base.angular_velocity, nalgebra::Vector3::zeros());
     ws.a_inertial[0] = SpatialMotion::new(base.angular_acceleration, base.specific_force);
     for j in 0..ws.joints.len() {
         let joint = &ws.joints[j];
         let k = &ws.joint_kinematics[j];
         let (p, c) = (joint.parent, joint.child);
-        let v = k.x_parent_child.inverse_apply_motion(&ws.v_inertial[p]) + k.v_joint;
-        let mut a = k.x_parent_child.inverse_apply_motion(&ws.a_inertial[p])
-            + k.c_joint
-            + v.cross_motion(&k.v_joint);
+        let inertia = &ws.body_inertia[c];
+        let (v_cross_vj, gyroscopic) = if reuse {
+            ws.velocity_products[j]
+        } else {
+            let v = k.x_parent_child.inverse_apply_motion(&ws.v_inertial[p]) + k.v_joint;
+            ws.v_inertial[c] = v;
+            let products = (
+                v.cross_motion(&k.v_joint),
+                v.cross_force(&inertia.mul_motion(&v)),
+            );
+            ws.velocity_products[j] = products;
+            products
+        };
+        let mut a =
+            k.x_parent_child.inverse_apply_motion(&ws.a_inertial[p]) + k.c_joint + v_cross_vj;
         for (d, &coord) in joint.coordinates.iter().enumerate() {
             a += k.s[d] * qdd[coord];
         }
-        let inertia = &ws.body_inertia[c];
-        let mut f = inertia.mul_motion(&a) + v.cross_force(&inertia.mul_motion(&v));
+        let mut f = inertia.mul_motion(&a) + gyroscopic;
         if let Some(fe) = f_ext {
             f -= ws.x_ground_body[c].inverse_apply_force(&fe[c]);
         }
-        ws.v_inertial[c] = v;
         ws.a_inertial[c] = a;
         ws.joint_force[j] = f;
     }
+    ws.velocity_products_omega = Some(base.angular_velocity);
     for j in (0..ws.joints.len()).rev() {
         let joint = &ws.joints[j];
         let k = &ws.joint_kinematics[j];

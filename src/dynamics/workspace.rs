@@ -1,7 +1,7 @@
 //! [`DynamicsWorkspace`]: the model's tree in precomputed form plus every buffer the dynamics
 //! algorithms write, sized once in [`DynamicsWorkspace::new`] so that no algorithm allocates.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Vector3};
 
 use crate::model::Model;
 use crate::spatial::{SpatialForce, SpatialInertia, SpatialMotion, Transform};
@@ -49,6 +49,14 @@ pub struct DynamicsWorkspace {
     /// Force the parent exerts on the child through each joint, at the child body's origin,
     /// child body coordinates [N·m, N].
     pub joint_force: Vec<SpatialForce>,
+    /// Per joint, the velocity-product terms of the last `rnea`, `vᵢ × v_J` [rad/s², m/s²] and
+    /// `vᵢ ×* Iᵢ vᵢ` [N·m, N] (child body coordinates): they depend on (q, q̇) and the seat's
+    /// angular velocity only, so a second `rnea` at the same state (other q̈ or external
+    /// wrenches, as the joint reactions after the inverse dynamics) reuses them and `v_inertial`.
+    pub(crate) velocity_products: Vec<(SpatialMotion, SpatialForce)>,
+    /// The seat angular velocity [rad/s] `velocity_products` were computed for; `None` when
+    /// they are stale (cleared whenever the kinematics are recomputed).
+    pub(crate) velocity_products_omega: Option<Vector3<f64>>,
 
     // ---- valid after crba ----
     /// Joint-space mass matrix over all coordinates [kg·m² / kg] (whole after `crba`; forward
@@ -183,6 +191,8 @@ impl DynamicsWorkspace {
             v_inertial: vec![SpatialMotion::zero(); nb],
             a_inertial: vec![SpatialMotion::zero(); nb],
             joint_force: vec![SpatialForce::zero(); nj],
+            velocity_products: vec![(SpatialMotion::zero(), SpatialForce::zero()); nj],
+            velocity_products_omega: None,
             mass_matrix: DMatrix::zeros(nc, nc),
             composite: vec![SpatialInertia::zero(); nb],
             crba_all: CrbaPlan::new(model, |_| true),
