@@ -99,6 +99,15 @@ pub struct JointModel {
     pub(crate) x_weld: Transform,
     pub(crate) rotations: Option<[AxisModel; 3]>,
     pub(crate) translations: Option<[AxisModel; 3]>,
+    /// `p_P_B` [m] when no translation axis depends on a coordinate (every HYOID cervical
+    /// joint): computed once, and the translation terms of the velocities are zero.
+    fixed_translation: Option<Vector3<f64>>,
+    /// Whether `x_parent_p` and `x_child_b` have exactly the identity rotation (so composing
+    /// with them is a translation only; true for every HYOID joint).
+    parent_p_unrotated: bool,
+    child_b_unrotated: bool,
+    /// Whether some rotation axis function is not affine (has curvature terms `f''(q) q̇²`).
+    curved_rotation: bool,
 }
 
 /// Position- and velocity-level quantities of one joint at the current state.
@@ -221,7 +230,24 @@ impl JointModel {
         };
         let x_child_b = Transform::from_isometry(&joint.x_child_b);
         let x_parent_p = Transform::from_isometry(&joint.x_parent_p);
+        let fixed_translation = translations.as_ref().and_then(|t| {
+            t.iter().all(|a| a.dof.is_none()).then(|| {
+                let mut p = Vector3::zeros();
+                for a in t {
+                    p += a.axis * a.function.eval(0.0).0;
+                }
+                p
+            })
+        });
+        let curved_rotation = rotations.as_ref().is_some_and(|r| {
+            r.iter()
+                .any(|a| a.dof.is_some() && matches!(a.function, AxisFunction::General(_)))
+        });
         Ok(JointModel {
+            fixed_translation,
+            parent_p_unrotated: x_parent_p.rotation == Matrix3::identity(),
+            child_b_unrotated: x_child_b.rotation == Matrix3::identity(),
+            curved_rotation,
             name: joint.name.clone(),
             parent: joint.parent,
             child: joint.child,
@@ -240,6 +266,18 @@ impl JointModel {
         self.coordinates.len()
     }
 
+    /// A motion in B re-expressed in the child body frame: `x_child_b.apply_motion(m)`, without
+    /// the product by an identity rotation (same values).
+    #[inline]
+    fn b_to_child(&self, m: &SpatialMotion) -> SpatialMotion {
+        if self.child_b_unrotated {
+            let t = &self.x_child_b.translation;
+            SpatialMotion::new(m.angular, m.linear + t.cross(&m.angular))
+        } else {
+            self.x_child_b.apply_motion(m)
+        }
+    }
+
     /// Poses and motion subspace at the coordinates `q` (full model vector).
     pub(crate) fn update_positions(&self, q: &[f64], k: &mut JointKinematics) {
         let (Some(rot), Some(tra)) = (&self.rotations, &self.translations) else {
@@ -256,17 +294,39 @@ impl JointModel {
             rmat[i] = rot[i].rotation(v);
         }
         let r_p_b = rmat[0] * rmat[1] * rmat[2];
-        let mut p = Vector3::zeros();
-        #[allow(clippy::needless_range_loop)] // i indexes four parallel arrays
-        for i in 0..3 {
-            let x = tra[i].dof.map_or(0.0, |d| q[self.coordinates[d]]);
-            let (v, d1, _) = tra[i].function.eval(x);
-            p += tra[i].axis * v;
-            k.ds[i] = if tra[i].dof.is_some() { d1 } else { 0.0 };
-            k.t_b[i] = r_p_b.tr_mul(&tra[i].axis);
-        }
+        let p = match self.fixed_translation {
+            // t_b is then not needed (the translation terms of the velocities are zero).
+            Some(p) => {
+                k.ds = [0.0; 3];
+                p
+            }
+            None => {
+                let mut p = Vector3::zeros();
+                #[allow(clippy::needless_range_loop)] // i indexes four parallel arrays
+                for i in 0..3 {
+                    let x = tra[i].dof.map_or(0.0, |d| q[self.coordinates[d]]);
+                    let (v, d1, _) = tra[i].function.eval(x);
+                    p += tra[i].axis * v;
+                    k.ds[i] = if tra[i].dof.is_some() { d1 } else { 0.0 };
+                    k.t_b[i] = r_p_b.tr_mul(&tra[i].axis);
+                }
+                p
+            }
+        };
         k.x_p_b = Transform::new(r_p_b, p);
-        k.x_parent_child = self.x_parent_p.compose(&k.x_p_b).compose(&self.x_b_child);
+        // x_parent_child = x_parent_p · x_p_b · x_b_child, skipping products with identity
+        // rotations (the same values: 1·x + 0·y + 0·z = x).
+        let x_parent_b = if self.parent_p_unrotated {
+            Transform::new(r_p_b, p + self.x_parent_p.translation)
+        } else {
+            self.x_parent_p.compose(&k.x_p_b)
+        };
+        k.x_parent_child = if self.child_b_unrotated {
+            let r = x_parent_b.rotation;
+            Transform::new(r, r * self.x_b_child.translation + x_parent_b.translation)
+        } else {
+            x_parent_b.compose(&self.x_b_child)
+        };
         // Rotation axes in B (see the module docs).
         k.u = [
             rmat[2].tr_mul(&rmat[1].tr_mul(&rot[0].axis)),
@@ -283,7 +343,7 @@ impl JointModel {
             }
         }
         for (s, sb) in k.s.iter_mut().zip(&s_b).take(n) {
-            *s = self.x_child_b.apply_motion(sb);
+            *s = self.b_to_child(sb);
         }
     }
 
@@ -314,17 +374,23 @@ impl JointModel {
         let mut v = Vector3::zeros();
         let mut lin_bias = Vector3::zeros();
         let mut ang_bias = Vector3::zeros();
-        for i in 0..3 {
-            v += k.t_b[i] * (k.ds[i] * rate(&tra[i]));
-            lin_bias += k.t_b[i] * curvature(&tra[i]);
-            ang_bias += u[i] * curvature(&rot[i]);
+        if self.fixed_translation.is_none() {
+            for ((t_b, ds), axis) in k.t_b.iter().zip(&k.ds).zip(tra) {
+                v += t_b * (ds * rate(axis));
+                lin_bias += t_b * curvature(axis);
+            }
+        }
+        if self.curved_rotation {
+            for (u, axis) in u.iter().zip(rot) {
+                ang_bias += u * curvature(axis);
+            }
         }
         ang_bias -= (u[1] * thetad[1] + u[2] * thetad[2]).cross(&(u[0] * thetad[0]));
         ang_bias -= (u[2] * thetad[2]).cross(&(u[1] * thetad[1]));
-        lin_bias -= w.cross(&v);
-        k.v_joint = self.x_child_b.apply_motion(&SpatialMotion::new(w, v));
-        k.c_joint = self
-            .x_child_b
-            .apply_motion(&SpatialMotion::new(ang_bias, lin_bias));
+        if self.fixed_translation.is_none() {
+            lin_bias -= w.cross(&v);
+        }
+        k.v_joint = self.b_to_child(&SpatialMotion::new(w, v));
+        k.c_joint = self.b_to_child(&SpatialMotion::new(ang_bias, lin_bias));
     }
 }
