@@ -343,6 +343,13 @@ impl SpatialInertia {
         }
     }
 
+    /// Whether mass, first moment and rotational inertia are all exactly zero (a massless body).
+    pub fn is_zero(&self) -> bool {
+        self.mass == 0.0
+            && self.first_moment == Vector3::zeros()
+            && self.rotational == Matrix3::zeros()
+    }
+
     /// Centre of mass [m] (the origin for a massless body).
     pub fn com(&self) -> Vector3<f64> {
         if self.mass > 0.0 {

@@ -7,7 +7,7 @@
 //! needs re-expressing while walking up the tree, only dot products.
 
 use crate::model::Model;
-use crate::spatial::SpatialForce;
+use crate::spatial::{SpatialForce, SpatialInertia};
 
 use super::DynamicsError;
 use super::joint::MAX_JOINT_DOFS;
@@ -77,12 +77,20 @@ pub(crate) fn crba_core(ws: &mut DynamicsWorkspace, plan: Option<&CrbaPlan>) {
         ..
     } = ws;
     let plan = plan.unwrap_or(crba_all);
+    // Ground's composite is never read; a massless body (all of its inertia exactly zero, as the
+    // HYOID scapulae, clavicles, rib cage and jaw) contributes exactly zero, so it is not
+    // transformed.
     for ((c, i), x) in composite
         .iter_mut()
         .zip(body_inertia.iter())
         .zip(x_ground_body.iter())
+        .skip(1)
     {
-        *c = i.transformed(x);
+        *c = if i.is_zero() {
+            SpatialInertia::zero()
+        } else {
+            i.transformed(x)
+        };
     }
     for joint in joints.iter().rev() {
         if joint.parent != 0 {
