@@ -39,10 +39,22 @@ pub fn forward_kinematics_positions(
     Ok(())
 }
 
+/// Whether two vectors hold the same bits (the cache key: exactly the state the kinematics were
+/// computed for). No early exit, so that the comparison vectorizes; it runs several times per
+/// step, almost always on equal vectors.
+#[inline]
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .fold(0, |diff, (x, y)| diff | (x.to_bits() ^ y.to_bits()))
+            == 0
+}
+
 /// Recomputes the position stage unless it is valid for exactly this `q` (lengths checked by the
 /// caller).
 pub(crate) fn ensure_positions(ws: &mut DynamicsWorkspace, q: &[f64]) {
-    if ws.positions_valid && ws.q_cache.as_slice() == q {
+    if ws.positions_valid && same_bits(&ws.q_cache, q) {
         return;
     }
     ws.velocities_valid = false;
@@ -64,7 +76,7 @@ pub(crate) fn ensure_positions(ws: &mut DynamicsWorkspace, q: &[f64]) {
 /// Recomputes the velocity stage (and positions if needed) unless valid for this (q, q̇).
 pub(crate) fn ensure_velocities(ws: &mut DynamicsWorkspace, q: &[f64], qd: &[f64]) {
     ensure_positions(ws, q);
-    if ws.velocities_valid && ws.qd_cache.as_slice() == qd {
+    if ws.velocities_valid && same_bits(&ws.qd_cache, qd) {
         return;
     }
     ws.velocity_products_omega = None;
