@@ -30,6 +30,12 @@ pub(crate) struct BushingModel {
     c_rot: Vector3<f64>,
     k_trans: Vector3<f64>,
     c_trans: Vector3<f64>,
+    /// Whether F (M) is body 1's (body 2's) own frame, so its pose is the body's.
+    f_is_body1: bool,
+    m_is_body2: bool,
+    /// Whether the translational stiffness or damping is nonzero; if not (every HYOID bushing
+    /// is rotational only), the translational force is exactly zero and is not computed.
+    translational: bool,
 }
 
 impl BushingModel {
@@ -53,11 +59,17 @@ impl BushingModel {
         {
             return Err(err("stiffness and damping must be finite and non-negative"));
         }
+        let x_body1_f = Transform::from_isometry(&b.x_body1_frame);
+        let x_body2_m = Transform::from_isometry(&b.x_body2_frame);
         Ok(BushingModel {
             body1: b.body1,
             body2: b.body2,
-            x_body1_f: Transform::from_isometry(&b.x_body1_frame),
-            x_body2_m: Transform::from_isometry(&b.x_body2_frame),
+            x_body1_f,
+            x_body2_m,
+            f_is_body1: x_body1_f == Transform::identity(),
+            m_is_body2: x_body2_m == Transform::identity(),
+            translational: b.translational_stiffness != Vector3::zeros()
+                || b.translational_damping != Vector3::zeros(),
             k_rot: b.rotational_stiffness,
             c_rot: b.rotational_damping,
             k_trans: b.translational_stiffness,
@@ -143,25 +155,38 @@ pub fn bushing_forces(
 fn bushing_wrenches(bm: &BushingModel, ws: &DynamicsWorkspace) -> (SpatialForce, SpatialForce) {
     let x_g_b1 = &ws.x_ground_body[bm.body1];
     let x_g_b2 = &ws.x_ground_body[bm.body2];
-    let x_g_f = x_g_b1.compose(&bm.x_body1_f);
-    let x_g_m = x_g_b2.compose(&bm.x_body2_m);
+    // Composing with an identity frame gives the body pose itself (1·x + 0·y + 0·z = x).
+    let x_g_f = if bm.f_is_body1 {
+        *x_g_b1
+    } else {
+        x_g_b1.compose(&bm.x_body1_f)
+    };
+    let x_g_m = if bm.m_is_body2 {
+        *x_g_b2
+    } else {
+        x_g_b2.compose(&bm.x_body2_m)
+    };
     let r_f_m = x_g_f.rotation.tr_mul(&x_g_m.rotation);
-    let p_fm_g = x_g_m.translation - x_g_f.translation;
-    let p_f_m = x_g_f.rotation.tr_mul(&p_fm_g);
     let theta = body_fixed_xyz(&r_f_m);
     // Velocities relative to ground, in ground axes, of the two frames' origins.
     let w1 = x_g_b1.transform_vector(&ws.v_body[bm.body1].angular);
     let w2 = x_g_b2.transform_vector(&ws.v_body[bm.body2].angular);
-    let v_fo = ws.point_velocity_in_ground(bm.body1, &bm.x_body1_f.translation);
-    let v_mo = ws.point_velocity_in_ground(bm.body2, &bm.x_body2_m.translation);
     let w_fm_m = x_g_m.rotation.tr_mul(&(w2 - w1));
-    let pdot_f = x_g_f.rotation.tr_mul(&(v_mo - v_fo - w1.cross(&p_fm_g)));
     let n = body_fixed_xyz_n(&theta);
     let thetad = n * w_fm_m;
     let f_rot = -(bm.k_rot.component_mul(&theta) + bm.c_rot.component_mul(&thetad));
-    let f_tr = -(bm.k_trans.component_mul(&p_f_m) + bm.c_trans.component_mul(&pdot_f));
     let moment_g = x_g_m.rotation * n.tr_mul(&f_rot);
-    let force_g = x_g_f.rotation * f_tr;
-    let on_2 = SpatialForce::new(moment_g + x_g_m.translation.cross(&force_g), force_g);
+    let on_2 = if bm.translational {
+        let p_fm_g = x_g_m.translation - x_g_f.translation;
+        let p_f_m = x_g_f.rotation.tr_mul(&p_fm_g);
+        let v_fo = ws.point_velocity_in_ground(bm.body1, &bm.x_body1_f.translation);
+        let v_mo = ws.point_velocity_in_ground(bm.body2, &bm.x_body2_m.translation);
+        let pdot_f = x_g_f.rotation.tr_mul(&(v_mo - v_fo - w1.cross(&p_fm_g)));
+        let f_tr = -(bm.k_trans.component_mul(&p_f_m) + bm.c_trans.component_mul(&pdot_f));
+        let force_g = x_g_f.rotation * f_tr;
+        SpatialForce::new(moment_g + x_g_m.translation.cross(&force_g), force_g)
+    } else {
+        SpatialForce::new(moment_g, Vector3::zeros())
+    };
     (-on_2, on_2)
 }
