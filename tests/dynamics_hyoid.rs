@@ -565,3 +565,44 @@ fn a_second_rnea_at_the_same_state_equals_a_fresh_one_exactly() {
         assert_eq!(ws.joint_force, fresh.joint_force);
     }
 }
+
+#[test]
+fn reduced_mass_matrix_of_forward_dynamics_equals_c_t_m_c() {
+    // Forward dynamics builds M_r straight from the tree; it must equal Cᵀ M C of the full CRBA
+    // to round-off.
+    let model = model();
+    let mut rd = ReducedDynamics::new(&model, CouplingMode::Coupled).unwrap();
+    let cp = rd.coupling.clone();
+    let mut ws = DynamicsWorkspace::new(&model).unwrap();
+    let n = model.coordinates.len();
+    let nr = cp.n_reduced();
+    let mut rng = Rng::new(33);
+    let base = BaseMotion::at_rest(Vector3::new(0.0, -G, 0.0));
+    let (mut q, zeros) = (vec![0.0; n], vec![0.0; n]);
+    for _ in 0..10 {
+        cp.expand_positions(&random_pose(&model, &rd, &mut rng), &mut q)
+            .unwrap();
+        let mut qdd = vec![0.0; nr];
+        rd.forward_dynamics(
+            &model,
+            &q,
+            &zeros,
+            &base,
+            &zeros,
+            &vec![0.0; nr],
+            None,
+            &mut ws,
+            &mut qdd,
+        )
+        .unwrap();
+        let direct = rd.mass_reduced.clone();
+        rd.mass_matrix(&model, &q, &mut ws).unwrap();
+        let scale = rd.mass_reduced.abs().max();
+        assert!(
+            (&direct - &rd.mass_reduced).abs().max() < 1e-14 * scale,
+            "{direct} vs {}",
+            rd.mass_reduced
+        );
+        assert_eq!(direct, direct.transpose());
+    }
+}

@@ -7,10 +7,10 @@
 //! needs re-expressing while walking up the tree, only dot products.
 
 use crate::model::Model;
-use crate::spatial::{SpatialForce, SpatialInertia};
+use crate::spatial::{SpatialForce, SpatialInertia, Transform};
 
 use super::DynamicsError;
-use super::joint::MAX_JOINT_DOFS;
+use super::joint::{JointModel, MAX_JOINT_DOFS};
 use super::kinematics::ensure_positions;
 use super::workspace::{DynamicsWorkspace, check_len};
 
@@ -77,27 +77,7 @@ pub(crate) fn crba_core(ws: &mut DynamicsWorkspace, plan: Option<&CrbaPlan>) {
         ..
     } = ws;
     let plan = plan.unwrap_or(crba_all);
-    // Ground's composite is never read; a massless body (all of its inertia exactly zero, as the
-    // HYOID scapulae, clavicles, rib cage and jaw) contributes exactly zero, so it is not
-    // transformed.
-    for ((c, i), x) in composite
-        .iter_mut()
-        .zip(body_inertia.iter())
-        .zip(x_ground_body.iter())
-        .skip(1)
-    {
-        *c = if i.is_zero() {
-            SpatialInertia::zero()
-        } else {
-            i.transformed(x)
-        };
-    }
-    for joint in joints.iter().rev() {
-        if joint.parent != 0 {
-            let ic = composite[joint.child];
-            composite[joint.parent] += ic;
-        }
-    }
+    composite_inertias(joints, body_inertia, x_ground_body, composite);
     let n = mass_matrix.nrows();
     let m = mass_matrix.as_mut_slice();
     let mut f = [SpatialForce::zero(); MAX_JOINT_DOFS];
@@ -122,6 +102,37 @@ pub(crate) fn crba_core(ws: &mut DynamicsWorkspace, plan: Option<&CrbaPlan>) {
                 }
             }
             ancestor = parent_joint[i];
+        }
+    }
+}
+
+/// The composite inertia of the subtree each body carries, ground coordinates about the ground
+/// origin, into `composite` (entry 0, ground, is not written).
+pub(crate) fn composite_inertias(
+    joints: &[JointModel],
+    body_inertia: &[SpatialInertia],
+    x_ground_body: &[Transform],
+    composite: &mut [SpatialInertia],
+) {
+    // Ground's composite is never read; a massless body (all of its inertia exactly zero, as the
+    // HYOID scapulae, clavicles, rib cage and jaw) contributes exactly zero, so it is not
+    // transformed.
+    for ((c, i), x) in composite
+        .iter_mut()
+        .zip(body_inertia)
+        .zip(x_ground_body)
+        .skip(1)
+    {
+        *c = if i.is_zero() {
+            SpatialInertia::zero()
+        } else {
+            i.transformed(x)
+        };
+    }
+    for joint in joints.iter().rev() {
+        if joint.parent != 0 {
+            let ic = composite[joint.child];
+            composite[joint.parent] += ic;
         }
     }
 }

@@ -9,8 +9,8 @@ use crate::spatial::SpatialForce;
 
 use super::cholesky::{cholesky_in_place, cholesky_solve_in_place};
 use super::coupling::{Coupling, CouplingMode};
-use super::crba::{CrbaPlan, crba_core};
 use super::kinematics::{ensure_positions, ensure_velocities};
+use super::reduced_crba::ReducedCrba;
 use super::rnea::rnea_core;
 use super::workspace::{DynamicsWorkspace, check_len};
 use super::{BaseMotion, DynamicsError};
@@ -30,9 +30,8 @@ pub struct ReducedDynamics {
     /// `q̈_full = C q̈_r` of the last solve [rad/s² or m/s²].
     pub qdd_full: Vec<f64>,
     zeros: Vec<f64>,
-    /// CRBA restricted to the coordinates with a nonzero row of C (the only mass-matrix entries
-    /// `Cᵀ M C` reads).
-    plan: CrbaPlan,
+    /// `M_r` straight from the tree, without the full M (see [`super::reduced_crba`]).
+    reduced_crba: ReducedCrba,
 }
 
 impl ReducedDynamics {
@@ -40,12 +39,8 @@ impl ReducedDynamics {
     pub fn new(model: &Model, mode: CouplingMode) -> Result<Self, DynamicsError> {
         let coupling = Coupling::new(model, mode)?;
         let (n, nr) = (coupling.n_full(), coupling.n_reduced());
-        let mut active = vec![false; n];
-        for &(i, _, _) in &coupling.entries {
-            active[i] = true;
-        }
         Ok(ReducedDynamics {
-            plan: CrbaPlan::new(model, |c| active[c]),
+            reduced_crba: ReducedCrba::new(model, &coupling),
             coupling,
             mass_reduced: DMatrix::zeros(nr, nr),
             factor: DMatrix::zeros(nr, nr),
@@ -55,7 +50,8 @@ impl ReducedDynamics {
         })
     }
 
-    /// `M_r(q)` into `self.mass_reduced` (q full).
+    /// `M_r(q)` into `self.mass_reduced` (q full), as `Cᵀ M C` from the full CRBA (forward
+    /// dynamics computes the same, up to round-off, without the full M).
     pub fn mass_matrix(
         &mut self,
         model: &Model,
@@ -109,9 +105,7 @@ impl ReducedDynamics {
 
     /// `M_r = Cᵀ M C` at the positions in `ws` into `mass_reduced`, and its Cholesky factor.
     fn factor_mass_matrix(&mut self, ws: &mut DynamicsWorkspace) -> Result<(), DynamicsError> {
-        crba_core(ws, Some(&self.plan));
-        self.coupling
-            .reduce_matrix(&ws.mass_matrix, &mut self.mass_reduced)?;
+        self.reduced_crba.compute(ws, &mut self.mass_reduced);
         self.factor.copy_from(&self.mass_reduced);
         cholesky_in_place(&mut self.factor)
     }

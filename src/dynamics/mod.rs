@@ -21,6 +21,7 @@ pub mod integrate;
 pub mod joint;
 pub mod kinematics;
 pub mod reactions;
+mod reduced_crba;
 pub mod rnea;
 pub mod workspace;
 

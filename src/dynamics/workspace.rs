@@ -59,8 +59,8 @@ pub struct DynamicsWorkspace {
     pub(crate) velocity_products_omega: Option<Vector3<f64>>,
 
     // ---- valid after crba ----
-    /// Joint-space mass matrix over all coordinates [kg·m² / kg] (whole after `crba`; forward
-    /// dynamics writes only its lower triangle between the coordinates the coupling uses).
+    /// Joint-space mass matrix over all coordinates [kg·m² / kg] (forward dynamics does not
+    /// use it: it computes the reduced one directly).
     pub mass_matrix: DMatrix<f64>,
     pub(crate) composite: Vec<SpatialInertia>,
     /// The CRBA plan with every coordinate active (for [`super::crba`]).
