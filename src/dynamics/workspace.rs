@@ -1,13 +1,14 @@
 //! [`DynamicsWorkspace`]: the model's tree in precomputed form plus every buffer the dynamics
 //! algorithms write, sized once in [`DynamicsWorkspace::new`] so that no algorithm allocates.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Vector3};
 
 use crate::model::Model;
 use crate::spatial::{SpatialForce, SpatialInertia, SpatialMotion, Transform};
 
 use super::DynamicsError;
 use super::bushing::BushingModel;
+use super::crba::CrbaPlan;
 use super::joint::{JointKinematics, JointModel};
 
 /// Tree description and scratch memory of the multibody algorithms.
@@ -48,11 +49,22 @@ pub struct DynamicsWorkspace {
     /// Force the parent exerts on the child through each joint, at the child body's origin,
     /// child body coordinates [N·m, N].
     pub joint_force: Vec<SpatialForce>,
+    /// Per joint, the velocity-product terms of the last `rnea`, `vᵢ × v_J` [rad/s², m/s²] and
+    /// `vᵢ ×* Iᵢ vᵢ` [N·m, N] (child body coordinates): they depend on (q, q̇) and the seat's
+    /// angular velocity only, so a second `rnea` at the same state (other q̈ or external
+    /// wrenches, as the joint reactions after the inverse dynamics) reuses them and `v_inertial`.
+    pub(crate) velocity_products: Vec<(SpatialMotion, SpatialForce)>,
+    /// The seat angular velocity [rad/s] `velocity_products` were computed for; `None` when
+    /// they are stale (cleared whenever the kinematics are recomputed).
+    pub(crate) velocity_products_omega: Option<Vector3<f64>>,
 
     // ---- valid after crba ----
-    /// Joint-space mass matrix over all coordinates [kg·m² / kg].
+    /// Joint-space mass matrix over all coordinates [kg·m² / kg] (forward dynamics does not
+    /// use it: it computes the reduced one directly).
     pub mass_matrix: DMatrix<f64>,
     pub(crate) composite: Vec<SpatialInertia>,
+    /// The CRBA plan with every coordinate active (for [`super::crba`]).
+    pub(crate) crba_all: CrbaPlan,
 
     // ---- valid after bushing_forces ----
     /// Bushing wrench on every body, ground coordinates about the ground origin [N·m, N].
@@ -179,8 +191,11 @@ impl DynamicsWorkspace {
             v_inertial: vec![SpatialMotion::zero(); nb],
             a_inertial: vec![SpatialMotion::zero(); nb],
             joint_force: vec![SpatialForce::zero(); nj],
+            velocity_products: vec![(SpatialMotion::zero(), SpatialForce::zero()); nj],
+            velocity_products_omega: None,
             mass_matrix: DMatrix::zeros(nc, nc),
             composite: vec![SpatialInertia::zero(); nb],
+            crba_all: CrbaPlan::new(model, |_| true),
             bushing_wrench: vec![SpatialForce::zero(); nb],
             subtree_wrench: vec![SpatialForce::zero(); nb],
             q_cache: vec![0.0; nc],
