@@ -542,10 +542,11 @@ fn check_pd_stability(kp: f64, kd: f64, h: f64) -> Result<(), SimError> {
 }
 
 /// The stages of one internal step, in pipeline order, as [`StageTimes`] reports them.
-pub const STAGES: [&str; 8] = [
+pub const STAGES: [&str; 9] = [
     "kinematics and PD control",
     "inverse dynamics",
-    "muscle paths and force bounds",
+    "muscle paths",
+    "muscle force bounds",
     "load sharing",
     "activation and fatigue",
     "forward dynamics",
@@ -1057,6 +1058,7 @@ impl Pipeline {
         // 4. Muscle kinematics and force bounds (fatigue lowers F_max, Michaud eq. 21).
         muscle_paths(model, &self.q, &self.qd, &mut self.dws, &mut self.paths)
             .map_err(at("muscle paths"))?;
+        clock.lap(2);
         for m in 0..self.hill.len() {
             self.bounds[m] = self.hill[m]
                 .bounds(
@@ -1066,7 +1068,7 @@ impl Pipeline {
                 )
                 .map_err(at("muscle bounds"))?;
         }
-        clock.lap(2);
+        clock.lap(3);
 
         // 5. Load sharing over the muscle-driven coordinates; reserves carry what is unmet.
         {
@@ -1126,7 +1128,7 @@ impl Pipeline {
             self.tau_applied_red[r] = self.tau_required_red[r];
         }
         out.posture_held = held;
-        clock.lap(3);
+        clock.lap(4);
 
         // 6. Activation (eq. 8) drives each muscle's fatigue compartments over the step.
         for m in 0..self.bounds.len() {
@@ -1146,7 +1148,7 @@ impl Pipeline {
             out.muscle_active[m] = self.fatigue[m].active();
             out.muscle_fatigued[m] = self.fatigue[m].fatigued();
         }
-        clock.lap(4);
+        clock.lap(5);
 
         // 7. Forward dynamics with the applied forces. The inverse dynamics of stage 3 already
         // holds the velocity, base-motion and bushing terms: the accelerations are the PD ones
@@ -1182,7 +1184,7 @@ impl Pipeline {
                 .map_err(at("forward dynamics"))?;
             &self.reduced.qdd_full
         };
-        clock.lap(5);
+        clock.lap(6);
 
         // 8. Joint reactions with every force element applied to the bodies, as OpenSim's
         // JointReaction: muscle point forces and bushing wrenches.
@@ -1207,7 +1209,7 @@ impl Pipeline {
             out.level_moment[k] = self.reactions[j].moment_in_parent;
         }
         out.head_orientation = zxy_angles(&self.dws.x_ground_body[self.skull].rotation);
-        clock.lap(6);
+        clock.lap(7);
 
         // Semi-implicit Euler: rates first, then positions with the new rates.
         if dt > 0.0 {
@@ -1222,7 +1224,7 @@ impl Pipeline {
                 return Err("the state became non-finite".into());
             }
         }
-        clock.lap(7);
+        clock.lap(8);
         Ok(())
     }
 }
