@@ -84,7 +84,45 @@ pub(crate) fn step_xia(law: &Xia, x: Compartments, tl: f64, dt: f64) -> Compartm
 /// [`step_xia`] over the step length of `fixed`: the same numbers, with the propagators of the
 /// regime the step starts in taken from the table.
 pub(crate) fn step_xia_fixed(fixed: &XiaFixedStep, x: Compartments, tl: f64) -> Compartments {
-    step_pieces(&fixed.law, Some(fixed), x, tl, fixed.h)
+    match whole_affine_step(fixed, x.values(), tl) {
+        Some(end) => Compartments::raw3(end),
+        None => step_pieces(&fixed.law, Some(fixed), x, tl, fixed.h),
+    }
+}
+
+/// The step of nearly every muscle at 1 kHz: it starts tracking or relaxing and provably stays
+/// there, so it is the table's affine flow. The same test as [`first_exit`]'s no-exit test,
+/// written out for these regimes' boundaries (the generic one builds them, and costs about
+/// three times as much); `None` sends the step through [`step_pieces`].
+#[inline]
+fn whole_affine_step(fixed: &XiaFixedStep, y: State, tl: f64) -> Option<State> {
+    let law = &fixed.law;
+    let regime = Xia::regime(y[0], y[2], tl);
+    if regime == Regime::Exhausted {
+        return None;
+    }
+    let resting = law.resting(regime, tl);
+    let (RegimeDynamics::Triangular(sys), RegimePropagator::Triangular(p)) = (
+        law.dynamics_at(regime, tl, resting),
+        &fixed.propagators[regime_index(regime)][usize::from(resting)],
+    ) else {
+        return None;
+    };
+    let (x0, x1) = ([y[0], y[2]], p.apply([y[0], y[2]], sys.b));
+    let (r0, r1) = (sys.rhs(x0), sys.rhs(x1));
+    // Inside at both ends (g ≥ 0), and g's slope not turning from falling to rising in between.
+    let clear =
+        |g0: f64, g1: f64, s0: f64, s1: f64| g0 >= 0.0 && g1 >= 0.0 && !(s0 < 0.0 && s1 > 0.0);
+    let stays = match regime {
+        // MA ≥ TL.
+        Regime::Relaxing => clear(x0[0] - tl, x1[0] - tl, r0[0], r1[0]),
+        // MA < TL, and MF < 1 − TL (MA + MR > TL).
+        _ => {
+            clear(tl - x0[0], tl - x1[0], -r0[0], -r1[0])
+                && clear((1.0 - tl) - x0[1], (1.0 - tl) - x1[1], -r0[1], -r1[1])
+        }
+    };
+    stays.then(|| [x1[0], 1.0 - x1[0] - x1[1], x1[1]])
 }
 
 /// A law's regime propagators over one step length, computed once. At 1 kHz nearly every step
