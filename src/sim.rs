@@ -1093,12 +1093,17 @@ impl Pipeline {
 
         // Generalized forces applied: muscles and reserves on their coordinates, PD torques on the
         // torso (Zhou's joint torques where no muscle spans).
+        // Rᵀ F by columns (muscles in order, as a row-by-row sum adds them); the torso rows
+        // have no moment arms and are set below.
         self.tau_applied_red.fill(0.0);
-        for m in 0..self.bounds.len() {
-            let f = solution.force[m];
-            for (r, t) in self.tau_applied_red.iter_mut().enumerate() {
-                *t += self.paths.moment_arm_reduced[(m, r)] * f;
-            }
+        let n_muscles = self.bounds.len();
+        let arms_by_column = self.paths.moment_arm_reduced.as_slice();
+        for &r in &self.muscle_coords {
+            let arms = &arms_by_column[r * n_muscles..(r + 1) * n_muscles];
+            self.tau_applied_red[r] = arms
+                .iter()
+                .zip(solution.force.as_slice())
+                .fold(0.0, |t, (arm, f)| t + arm * f);
         }
         let mut held = true;
         for (row, &r) in self.muscle_coords.iter().enumerate() {
