@@ -45,26 +45,36 @@ pub enum PathError {
     Dynamics(#[from] DynamicsError),
 }
 
+/// A path point that is not simply fixed on its body.
 #[derive(Debug, Clone)]
-enum PointKind {
-    Fixed,
-    Conditional {
-        coordinate: usize,
-        range: [f64; 2],
-    },
+enum SpecialKind {
+    /// Active while `coordinate` is inside `range` (bounds included).
+    Conditional { coordinate: usize, range: [f64; 2] },
+    /// Location on the body given per axis by a function of a coordinate.
     Moving {
         functions: [AxisFunction; 3],
         coordinates: [usize; 3],
     },
 }
 
-#[derive(Debug, Clone)]
+/// What every path point needs each step, kept small (32 bytes) for the one loop over all points.
+#[derive(Debug, Clone, Copy)]
 struct PointModel {
-    body: usize,
+    /// Location on its body [m] (a moving point's is replaced each step).
     location: Vector3<f64>,
-    kind: PointKind,
-    /// Index into the muscle's body slots.
-    slot: usize,
+    /// Body index.
+    body: u32,
+    /// Index into the flat body-slot arrays ([`PathWorkspace::slot_wrench`]).
+    slot: u32,
+}
+
+/// A conditional or moving point: the few that need more than a fixed location. Split from the
+/// fixed ones at construction so the loop over all points has no branch on the point's kind.
+#[derive(Debug, Clone)]
+struct SpecialPoint {
+    /// Flat point index.
+    point: usize,
+    kind: SpecialKind,
 }
 
 /// The coupling as the paths need it.
@@ -204,19 +214,33 @@ struct MuscleModel {
     arm_columns: std::ops::Range<usize>,
     /// Range in [`PathWorkspace::products`].
     products: std::ops::Range<usize>,
-    /// Whether some point is a `MovingPathPoint`.
-    has_moving: bool,
+    /// Range of its conditional and moving points in [`PathWorkspace::special`].
+    special: std::ops::Range<usize>,
+    /// Range of its moving-point terms in [`PathWorkspace::moving`].
+    moving: std::ops::Range<usize>,
 }
 
-/// One term `J_b,r · w_s` of a reduced moment arm.
+/// One reduced moment arm a muscle computes: where it goes and which speed it adds to.
+#[derive(Debug, Clone, Copy)]
+struct ArmColumn {
+    /// Reduced column r.
+    reduced: usize,
+    /// Full index of reduced coordinate r (q̇_r is read from q̇_full there).
+    full: u32,
+    /// The muscle m.
+    muscle: u32,
+    /// Index of (m, r) in the column-major storage of `moment_arm_reduced`.
+    store: u32,
+}
+
+/// One term `J_b,r · w_s` of a reduced moment arm (the slot s is implied: products are grouped
+/// by slot, [`PathWorkspace::slot_products`] of them per slot). u32 indices halve the table.
 #[derive(Debug, Clone, Copy)]
 struct ArmProduct {
-    /// Muscle-local body slot s.
-    slot: usize,
     /// Index of `J_b,r` in [`ReducedMap::entries`].
-    entry: usize,
-    /// Position of r in the muscle's `arm_columns`.
-    column: usize,
+    entry: u32,
+    /// Index of (m, r) in [`PathWorkspace::arm_columns`].
+    column: u32,
 }
 
 /// Path structure (fixed) and per-state results for every muscle.
@@ -224,19 +248,23 @@ struct ArmProduct {
 pub struct PathWorkspace {
     muscles: Vec<MuscleModel>,
     points: Vec<PointModel>,
+    /// The conditional and moving points, flat in muscle and path order.
+    special: Vec<SpecialPoint>,
     /// Body of each slot (flat over muscles).
     slot_body: Vec<usize>,
     n_bodies: usize,
-    /// One muscle's reduced moment arms while they are summed, in its `arm_columns` order [m].
-    arm_row: Vec<f64>,
-    /// Per muscle, (reduced column, full index of that reduced coordinate) of each reduced moment
-    /// arm it computes, ascending; flat over muscles. Its other entries of `moment_arm_reduced`
-    /// are zero from the start and never written.
-    arm_columns: Vec<(usize, usize)>,
+    /// Every muscle's reduced moment arms while they are summed, aligned with `arm_columns` [m]
+    /// (one flat array, so that one fill per step zeroes them all).
+    arm_value: Vec<f64>,
+    /// Per muscle, the reduced moment arms it computes, in ascending column order; flat over
+    /// muscles. Its other entries of `moment_arm_reduced` are zero from the start and never
+    /// written.
+    arm_columns: Vec<ArmColumn>,
     /// Per muscle, the Jacobian–wrench products its reduced moment arms sum, slot by slot; flat.
     products: Vec<ArmProduct>,
-    /// Per moving-point term, (position in its muscle's `arm_columns`, C entry) of its reduced
-    /// columns.
+    /// Number of products of each body slot (flat over muscles, like `slot_body`).
+    slot_products: Vec<u32>,
+    /// Per moving-point term, (index in `arm_columns`, C entry) of its reduced columns.
     moving_reduced: Vec<Vec<(usize, f64)>>,
 
     // ---- valid after muscle_paths ----
@@ -282,6 +310,7 @@ impl PathWorkspace {
         let nc = model.coordinates.len();
         let mut muscles = Vec::with_capacity(model.muscles.len());
         let mut points = Vec::new();
+        let mut special = Vec::new();
         let mut slot_body = Vec::new();
         for m in &model.muscles {
             let err = |reason: String| PathError::Muscle {
@@ -295,6 +324,7 @@ impl PathWorkspace {
                 )));
             }
             let first_point = points.len();
+            let first_special = special.len();
             let first_slot = slot_body.len();
             let mut bodies: Vec<usize> = Vec::new();
             let mut coordinates: Vec<usize> = Vec::new();
@@ -316,7 +346,7 @@ impl PathWorkspace {
                     }
                 };
                 let kind = match &p.kind {
-                    PathPointKind::Fixed => PointKind::Fixed,
+                    PathPointKind::Fixed => None,
                     PathPointKind::Conditional { coordinate, range } => {
                         if *coordinate >= nc {
                             return Err(err(format!(
@@ -324,10 +354,10 @@ impl PathWorkspace {
                                 p.name
                             )));
                         }
-                        PointKind::Conditional {
+                        Some(SpecialKind::Conditional {
                             coordinate: *coordinate,
                             range: *range,
-                        }
+                        })
                     }
                     PathPointKind::Moving {
                         location,
@@ -344,21 +374,26 @@ impl PathWorkspace {
                                 coordinates.push(c);
                             }
                         }
-                        PointKind::Moving {
+                        Some(SpecialKind::Moving {
                             functions: [
                                 AxisFunction::new(&location[0]),
                                 AxisFunction::new(&location[1]),
                                 AxisFunction::new(&location[2]),
                             ],
                             coordinates: *cs,
-                        }
+                        })
                     }
                 };
+                if let Some(kind) = kind {
+                    special.push(SpecialPoint {
+                        point: points.len(),
+                        kind,
+                    });
+                }
                 points.push(PointModel {
-                    body: p.body,
                     location: p.location,
-                    kind,
-                    slot,
+                    body: index_u32(p.body),
+                    slot: index_u32(first_slot + slot),
                 });
             }
             let mut spanned = Vec::new();
@@ -386,17 +421,19 @@ impl PathWorkspace {
                 coordinates,
                 arm_columns: 0..0,
                 products: 0..0,
-                has_moving: false,
+                special: first_special..special.len(),
+                moving: 0..0,
             });
         }
         let mut moving = Vec::new();
         for (m, mm) in muscles.iter_mut().enumerate() {
-            for p in &points[mm.first_point..mm.first_point + mm.n_points] {
-                if let PointKind::Moving { coordinates, .. } = &p.kind {
+            let first = moving.len();
+            for p in &special[mm.special.clone()] {
+                if let SpecialKind::Moving { coordinates, .. } = &p.kind {
                     moving.extend(coordinates.iter().map(|&c| (m, c)));
-                    mm.has_moving = true;
                 }
             }
+            mm.moving = first..moving.len();
         }
         let nm = muscles.len();
         let np = points.len();
@@ -418,6 +455,7 @@ impl PathWorkspace {
         // columns.
         let mut arm_columns = Vec::new();
         let mut products = Vec::new();
+        let mut slot_products = vec![0; slot_body.len()];
         let mut moving_reduced = vec![Vec::new(); moving.len()];
         if let Some(rm) = &reduced {
             let mut t = 0;
@@ -441,19 +479,26 @@ impl PathWorkspace {
                 }
                 for r in 0..rm.n_reduced {
                     if summed.contains(&r) || moved.contains(&r) {
-                        arm_columns.push((r, rm.independent[r]));
+                        arm_columns.push(ArmColumn {
+                            reduced: r,
+                            full: index_u32(rm.independent[r]),
+                            muscle: index_u32(m),
+                            store: index_u32(m + r * nm),
+                        });
                     }
                 }
                 let columns = &arm_columns[first_column..];
-                let position = |r: usize| columns.iter().position(|c| c.0 == r).unwrap_or(0);
+                let position = |r: usize| {
+                    first_column + columns.iter().position(|c| c.reduced == r).unwrap_or(0)
+                };
                 for (slot, &b) in bodies.iter().enumerate() {
                     for &(r, e) in rm.columns(b) {
                         if summed.contains(&r) {
                             products.push(ArmProduct {
-                                slot,
-                                entry: e,
-                                column: position(r),
+                                entry: index_u32(e),
+                                column: index_u32(position(r)),
                             });
+                            slot_products[mm.first_slot + slot] += 1;
                         }
                     }
                 }
@@ -473,11 +518,13 @@ impl PathWorkspace {
         Ok(PathWorkspace {
             muscles,
             points,
+            special,
             slot_body,
             n_bodies: nb,
-            arm_row: vec![0.0; n_reduced],
+            arm_value: vec![0.0; arm_columns.len()],
             arm_columns,
             products,
+            slot_products,
             moving_reduced,
             length: vec![0.0; nm],
             lengthening_speed: vec![0.0; nm],
@@ -486,7 +533,7 @@ impl PathWorkspace {
             full_moment_arms: reduced.is_none(),
             reduced,
             point_ground: vec![Vector3::zeros(); np],
-            point_active: vec![false; np],
+            point_active: vec![true; np],
             point_force: vec![Vector3::zeros(); np],
             slot_wrench: vec![SpatialForce::zero(); ns],
             moving_generalized: vec![0.0; moving.len()],
@@ -544,6 +591,12 @@ impl PathWorkspace {
     }
 }
 
+/// An index as stored in the compact per-step tables (models have far fewer than 2³² points,
+/// bodies or Jacobian entries).
+fn index_u32(i: usize) -> u32 {
+    u32::try_from(i).expect("model index fits in u32")
+}
+
 fn dim(what: &'static str, got: usize, expected: usize) -> Result<(), PathError> {
     if got == expected {
         Ok(())
@@ -559,6 +612,10 @@ fn dim(what: &'static str, got: usize, expected: usize) -> Result<(), PathError>
 /// Lengths, lengthening speeds, moment arms (reduced when the workspace has a coupling, full
 /// when [`PathWorkspace::full_moment_arms`] is set), point positions and unit wrenches of every
 /// muscle at (q, q̇) (full vectors; with a coupling, q̇ must be `C q̇_r`).
+///
+/// The work goes in flat passes over all muscles' points, slots and arms (rather than muscle by
+/// muscle, whose per-muscle slicing cost as much as the arithmetic); each sum still adds its
+/// terms in the same order.
 pub fn muscle_paths(
     model: &Model,
     q: &[f64],
@@ -576,6 +633,7 @@ pub fn muscle_paths(
     let PathWorkspace {
         muscles,
         points,
+        special,
         length,
         lengthening_speed,
         moment_arm,
@@ -588,9 +646,10 @@ pub fn muscle_paths(
         slot_wrench,
         moving_generalized,
         moving,
-        arm_row,
+        arm_value,
         arm_columns,
         products,
+        slot_products,
         moving_reduced,
         ..
     } = pws;
@@ -598,62 +657,88 @@ pub fn muscle_paths(
     if let Some(rm) = reduced.as_mut() {
         rm.update_jacobians(dws);
     }
-    let mut moving_slot = 0;
-    for (m, mm) in muscles.iter().enumerate() {
+    // Every point where its body puts it, in one loop with no branch on the point's kind; then
+    // the few conditional points' activity and moving points' locations.
+    for (g, p) in point_ground.iter_mut().zip(points.iter()) {
+        *g = dws.x_ground_body[p.body as usize].transform_point(&p.location);
+    }
+    point_active.fill(true);
+    for sp in special.iter() {
+        match &sp.kind {
+            SpecialKind::Conditional { coordinate, range } => {
+                let v = q[*coordinate];
+                point_active[sp.point] = v >= range[0] && v <= range[1];
+            }
+            SpecialKind::Moving {
+                functions,
+                coordinates,
+            } => {
+                let mut l = Vector3::zeros();
+                for i in 0..3 {
+                    l[i] = functions[i].eval(q[coordinates[i]]).0;
+                }
+                let x = &dws.x_ground_body[points[sp.point].body as usize];
+                point_ground[sp.point] = x.transform_point(&l);
+            }
+        }
+    }
+    // Lengths, point forces and the slots' unit wrenches, muscle by muscle along each path.
+    slot_wrench.fill(SpatialForce::zero());
+    for (mm, l) in muscles.iter().zip(length.iter_mut()) {
         let pts = mm.first_point..mm.first_point + mm.n_points;
-        let slots = &mut slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots];
-        slots.fill(SpatialForce::zero());
-        length[m] = path_points(
-            q,
-            dws,
+        *l = path_points(
             &points[pts.clone()],
-            &mut point_ground[pts.clone()],
-            &mut point_active[pts.clone()],
-            &mut point_force[pts.clone()],
-            slots,
+            &point_ground[pts.clone()],
+            &point_active[pts.clone()],
+            &mut point_force[pts],
+            slot_wrench,
         );
-        // Moving-point terms (the point slides on its body).
-        let first_moving = moving_slot;
-        if mm.has_moving {
-            for k in pts {
-                let pm = &points[k];
-                if let PointKind::Moving {
-                    functions,
-                    coordinates,
-                } = &pm.kind
-                {
-                    let r = &dws.x_ground_body[pm.body].rotation;
-                    for i in 0..3 {
-                        let slope = functions[i].eval(q[coordinates[i]]).1;
-                        moving_generalized[moving_slot] = point_force[k].dot(&r.column(i)) * slope;
-                        moving_slot += 1;
-                    }
+    }
+    // Moving-point terms (the point slides on its body), in muscle and path order.
+    let mut terms = moving_generalized.iter_mut();
+    for sp in special.iter() {
+        if let SpecialKind::Moving {
+            functions,
+            coordinates,
+        } = &sp.kind
+        {
+            let r = &dws.x_ground_body[points[sp.point].body as usize].rotation;
+            for i in 0..3 {
+                let slope = functions[i].eval(q[coordinates[i]]).1;
+                if let Some(g) = terms.next() {
+                    *g = point_force[sp.point].dot(&r.column(i)) * slope;
                 }
             }
         }
-        let moving_terms = first_moving..moving_slot;
-        if let Some(rm) = reduced.as_ref() {
-            // R_r[m, r] = Σ_slots J_b,r · w_s, each column adding its slots in order, over the
-            // precomputed products (structural zeros and columns that sum to zero left out).
-            let columns = &arm_columns[mm.arm_columns.clone()];
-            let arm = &mut arm_row[..columns.len()];
-            arm.fill(0.0);
-            for p in &products[mm.products.clone()] {
-                arm[p.column] += rm.entries[p.entry].dot(&slots[p.slot]);
+    }
+    if let Some(rm) = reduced.as_ref() {
+        // R_r[m, r] = Σ_slots J_b,r · w_s, each arm adding its slots in order, over the
+        // precomputed products (structural zeros and columns that sum to zero left out),
+        // grouped by slot so that each wrench is read once; then the moving-point terms.
+        arm_value.fill(0.0);
+        let mut rest = &products[..];
+        for (w, &n) in slot_wrench.iter().zip(slot_products.iter()) {
+            let (these, later) = rest.split_at(n as usize);
+            rest = later;
+            for p in these {
+                arm_value[p.column as usize] += rm.entries[p.entry as usize].dot(w);
             }
-            for t in moving_terms.clone() {
-                for &(column, v) in &moving_reduced[t] {
-                    arm[column] += v * moving_generalized[t];
-                }
-            }
-            let mut speed = 0.0;
-            for (&(r, full_index), &a) in columns.iter().zip(arm.iter()) {
-                moment_arm_reduced[(m, r)] = a;
-                speed -= a * qd[full_index];
-            }
-            lengthening_speed[m] = speed;
         }
-        if full {
+        for (per_term, &g) in moving_reduced.iter().zip(moving_generalized.iter()) {
+            for &(column, v) in per_term {
+                arm_value[column] += v * g;
+            }
+        }
+        // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order.
+        lengthening_speed.fill(0.0);
+        let stored = moment_arm_reduced.as_mut_slice();
+        for (c, &a) in arm_columns.iter().zip(arm_value.iter()) {
+            stored[c.store as usize] = a;
+            lengthening_speed[c.muscle as usize] -= a * qd[c.full as usize];
+        }
+    }
+    if full {
+        for (m, mm) in muscles.iter().enumerate() {
             let slots = &slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots];
             for &c in &mm.coordinates {
                 moment_arm[(m, c)] = 0.0;
@@ -669,7 +754,7 @@ pub fn muscle_paths(
                     moment_arm[(m, c)] += kin.s_ground[d].dot(&w);
                 }
             }
-            for t in moving_terms {
+            for t in mm.moving.clone() {
                 let c = moving[t].1;
                 moment_arm[(m, c)] += moving_generalized[t];
             }
@@ -685,49 +770,25 @@ pub fn muscle_paths(
     Ok(())
 }
 
-/// One muscle's path at `q`: fills its points' ground positions, activity and unit-tension
-/// forces, adds each active point's wrench to its body slot in `slots` (zeroed by the caller),
+/// One muscle's path from its points' ground positions and activity: fills their unit-tension
+/// forces, adds each active point's wrench to its body slot in `slots` (all muscles' slots,
+/// zeroed by the caller),
 /// and returns the path length [m].
 ///
 /// One pass over the points: a point's force `u_out − u_in` is complete once the next active
 /// point is known, and its wrench is added then, so the slots receive their points in path
 /// order (the same sums as a separate pass would form).
 fn path_points(
-    q: &[f64],
-    dws: &DynamicsWorkspace,
     points: &[PointModel],
-    ground: &mut [Vector3<f64>],
-    active: &mut [bool],
+    ground: &[Vector3<f64>],
+    active: &[bool],
     force: &mut [Vector3<f64>],
     slots: &mut [SpatialForce],
 ) -> f64 {
     let mut total = 0.0;
     // The last active point so far: index, position and force (its outgoing term pending).
     let mut prev: Option<(usize, Vector3<f64>, Vector3<f64>)> = None;
-    for (k, pm) in points.iter().enumerate() {
-        let x = &dws.x_ground_body[pm.body];
-        let (p, is_active) = match &pm.kind {
-            PointKind::Fixed => (x.transform_point(&pm.location), true),
-            PointKind::Conditional { coordinate, range } => {
-                let v = q[*coordinate];
-                (
-                    x.transform_point(&pm.location),
-                    v >= range[0] && v <= range[1],
-                )
-            }
-            PointKind::Moving {
-                functions,
-                coordinates,
-            } => {
-                let mut l = Vector3::zeros();
-                for i in 0..3 {
-                    l[i] = functions[i].eval(q[coordinates[i]]).0;
-                }
-                (x.transform_point(&l), true)
-            }
-        };
-        ground[k] = p;
-        active[k] = is_active;
+    for (k, (&p, &is_active)) in ground.iter().zip(active).enumerate() {
         if !is_active {
             force[k] = Vector3::zeros();
             continue;
@@ -743,13 +804,22 @@ fn path_points(
                 f -= u;
             }
             force[i] = fi;
-            slots[points[i].slot] += SpatialForce::from_point_force(&pi, &fi);
+            add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
         }
         prev = Some((k, p, f));
     }
     if let Some((i, pi, fi)) = prev {
         force[i] = fi;
-        slots[points[i].slot] += SpatialForce::from_point_force(&pi, &fi);
+        add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
     }
     total
+}
+
+/// `w += (p × f, f)`: the wrench of force `f` at point `p` added to `w`, as
+/// `w += SpatialForce::from_point_force(p, f)` sums it, written out so that it is inlined (the
+/// operator is a call from this module).
+#[inline]
+fn add_point_force(w: &mut SpatialForce, p: &Vector3<f64>, f: &Vector3<f64>) {
+    w.angular += p.cross(f);
+    w.linear += f;
 }
