@@ -252,6 +252,8 @@ pub struct PathWorkspace {
     special: Vec<SpecialPoint>,
     /// Body of each slot (flat over muscles).
     slot_body: Vec<usize>,
+    /// Muscle of each slot.
+    slot_muscle: Vec<u32>,
     n_bodies: usize,
     /// Every muscle's reduced moment arms while they are summed, aligned with `arm_columns` [m]
     /// (one flat array, so that one fill per step zeroes them all).
@@ -515,10 +517,16 @@ impl PathWorkspace {
             }
         }
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
+        let slot_muscle = muscles
+            .iter()
+            .enumerate()
+            .flat_map(|(m, mm)| std::iter::repeat_n(index_u32(m), mm.n_slots))
+            .collect();
         Ok(PathWorkspace {
             muscles,
             points,
             special,
+            slot_muscle,
             slot_body,
             n_bodies: nb,
             arm_value: vec![0.0; arm_columns.len()],
@@ -582,10 +590,14 @@ impl PathWorkspace {
     ) -> Result<(), PathError> {
         dim("tension", tension.len(), self.muscles.len())?;
         dim("wrench_ground", wrench_ground.len(), self.n_bodies)?;
-        for (m, mm) in self.muscles.iter().enumerate() {
-            for s in mm.first_slot..mm.first_slot + mm.n_slots {
-                wrench_ground[self.slot_body[s]] += self.slot_wrench[s] * tension[m];
-            }
+        // One flat pass over the slots (muscle order, so each body adds its muscles in order),
+        // `wrench += w·t` written out: the SpatialForce operators are calls from this module.
+        let slots = self.slot_body.iter().zip(&self.slot_wrench);
+        for ((&b, w), &m) in slots.zip(&self.slot_muscle) {
+            let t = tension[m as usize];
+            let g = &mut wrench_ground[b];
+            g.angular += w.angular * t;
+            g.linear += w.linear * t;
         }
         Ok(())
     }
@@ -720,8 +732,10 @@ pub fn muscle_paths(
         for (w, &n) in slot_wrench.iter().zip(slot_products.iter()) {
             let (these, later) = rest.split_at(n as usize);
             rest = later;
+            // A local copy keeps the wrench in registers across the products.
+            let w = *w;
             for p in these {
-                arm_value[p.column as usize] += rm.entries[p.entry as usize].dot(w);
+                arm_value[p.column as usize] += rm.entries[p.entry as usize].dot(&w);
             }
         }
         for (per_term, &g) in moving_reduced.iter().zip(moving_generalized.iter()) {
