@@ -198,6 +198,7 @@ impl HillMuscle {
 
     /// Fibre length, velocity and pennation from musculotendon length `l_mt` [m] and lengthening
     /// speed `v_mt` [m/s] (rigid tendon, constant thickness).
+    #[inline]
     pub fn fibre_kinematics(&self, l_mt: f64, v_mt: f64) -> Result<FibreKinematics, HillError> {
         if !l_mt.is_finite() {
             return Err(self.state_error("musculotendon length", l_mt));
@@ -207,11 +208,7 @@ impl HillMuscle {
         }
         let along = l_mt - self.tendon_slack_length;
         if along <= 0.0 {
-            return Err(HillError::FibreTooShort {
-                muscle: self.name.clone(),
-                length: l_mt,
-                tendon_slack_length: self.tendon_slack_length,
-            });
+            return Err(self.too_short_error(l_mt));
         }
         // √(along² + w²) rather than `hypot` (half the instructions): lengths are far from
         // overflow, and the two differ by at most an ulp.
@@ -231,6 +228,7 @@ impl HillMuscle {
     ///
     /// f_V is floored at 0 (beyond the maximum shortening speed a fibre cannot push) and f_PE at 0
     /// (below l̃ = 0.2 the curve would turn negative).
+    #[inline]
     pub fn force_bounds(
         &self,
         kin: &FibreKinematics,
@@ -255,11 +253,28 @@ impl HillMuscle {
     }
 
     /// [`Self::fibre_kinematics`] then [`Self::force_bounds`].
+    ///
+    /// Inlined into the caller's loop over the muscles (with its parts): the per-call frame and
+    /// `Result` copies cost about a quarter of the arithmetic outside the exponentials.
+    #[inline]
     pub fn bounds(&self, l_mt: f64, v_mt: f64, capacity: f64) -> Result<ForceBounds, HillError> {
         let kin = self.fibre_kinematics(l_mt, v_mt)?;
         self.force_bounds(&kin, capacity)
     }
 
+    // The error constructors stay out of line: they allocate, and the step never takes them.
+    #[cold]
+    #[inline(never)]
+    fn too_short_error(&self, l_mt: f64) -> HillError {
+        HillError::FibreTooShort {
+            muscle: self.name.clone(),
+            length: l_mt,
+            tendon_slack_length: self.tendon_slack_length,
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
     fn state_error(&self, quantity: &'static str, value: f64) -> HillError {
         HillError::State {
             muscle: self.name.clone(),
