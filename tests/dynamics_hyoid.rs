@@ -606,3 +606,120 @@ fn reduced_mass_matrix_of_forward_dynamics_equals_c_t_m_c() {
         assert_eq!(direct, direct.transpose());
     }
 }
+
+#[test]
+fn superposed_joint_reactions_equal_a_full_rnea_with_the_wrenches() {
+    // After a wrench-free rnea at (q, q̇, q̈, seat motion), joint_reactions at the same state
+    // reuses its joint forces and adds only the external wrenches' subtree sums; that must match
+    // a full RNEA with the wrenches to round-off, at every joint (a wrench left out of, or counted
+    // twice in, a subtree sum changes the forces by its own size, far above the tolerance).
+    let model = model();
+    let rd = ReducedDynamics::new(&model, CouplingMode::Coupled).unwrap();
+    let cp = &rd.coupling;
+    let n = model.coordinates.len();
+    let nj = model.joints.len();
+    let mut rng = Rng::new(33);
+    let mut ws = DynamicsWorkspace::new(&model).unwrap();
+    let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut tau_id, mut tau_sup, mut tau_full) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut sup = vec![JointReaction::default(); nj];
+    let mut full = vec![JointReaction::default(); nj];
+    for trial in 0..20 {
+        cp.expand_positions(&random_pose(&model, &rd, &mut rng), &mut q)
+            .unwrap();
+        cp.expand_rates(&rng.vec(6, -3.0, 3.0), &mut qd).unwrap();
+        cp.expand_rates(&rng.vec(6, -30.0, 30.0), &mut qdd).unwrap();
+        let v = |rng: &mut Rng, s: f64| Vector3::from_column_slice(&rng.vec(3, -s, s));
+        let base = BaseMotion {
+            angular_velocity: v(&mut rng, 2.0),
+            angular_acceleration: v(&mut rng, 20.0),
+            specific_force: Vector3::new(0.0, 7.5 * G, 0.0) + v(&mut rng, 10.0),
+        };
+        // Point forces of tens of newtons somewhere near each body (the muscles' scale).
+        let f_ext: Vec<SpatialForce> = (0..model.bodies.len())
+            .map(|_| {
+                SpatialForce::from_point_force(&v(&mut rng, 0.3), &v(&mut rng, 50.0))
+                    + SpatialForce::new(v(&mut rng, 2.0), Vector3::zeros())
+            })
+            .collect();
+        rnea(&model, &q, &qd, &qdd, &base, None, &mut ws, &mut tau_id).unwrap();
+        joint_reactions(
+            &model,
+            &q,
+            &qd,
+            &qdd,
+            &base,
+            Some(&f_ext),
+            &mut ws,
+            &mut tau_sup,
+            &mut sup,
+        )
+        .unwrap();
+        assert!(ws.reactions_superposed(), "trial {trial}: not superposed");
+        let mut fresh = DynamicsWorkspace::new(&model).unwrap();
+        joint_reactions(
+            &model,
+            &q,
+            &qd,
+            &qdd,
+            &base,
+            Some(&f_ext),
+            &mut fresh,
+            &mut tau_full,
+            &mut full,
+        )
+        .unwrap();
+        assert!(!fresh.reactions_superposed());
+        let scale = full
+            .iter()
+            .map(|r| r.force_in_parent.norm().max(r.moment_in_parent.norm()))
+            .fold(1.0, f64::max);
+        for (j, (s, f)) in sup.iter().zip(&full).enumerate() {
+            for (a, b) in [
+                (s.force_in_parent, f.force_in_parent),
+                (s.moment_in_parent, f.moment_in_parent),
+                (s.force_in_child, f.force_in_child),
+                (s.moment_in_child, f.moment_in_child),
+            ] {
+                assert!(
+                    (a - b).norm() <= 1e-12 * scale,
+                    "trial {trial}, {}: {a:?} vs {b:?}",
+                    model.joints[j].name
+                );
+            }
+        }
+        for (a, b) in tau_sup.iter().zip(&tau_full) {
+            assert!((a - b).abs() <= 1e-12 * scale, "τ {a} vs {b}");
+        }
+        // Without wrenches, the reactions are the inverse dynamics' own joint forces.
+        joint_reactions(
+            &model,
+            &q,
+            &qd,
+            &qdd,
+            &base,
+            None,
+            &mut ws,
+            &mut tau_sup,
+            &mut sup,
+        )
+        .unwrap();
+        assert!(ws.reactions_superposed());
+        assert_eq!(tau_sup, tau_id);
+        // Another q̈ (as after a forward dynamics) must not reuse them.
+        qdd[cp.independent[0]] += 1.0;
+        joint_reactions(
+            &model,
+            &q,
+            &qd,
+            &qdd,
+            &base,
+            None,
+            &mut ws,
+            &mut tau_sup,
+            &mut sup,
+        )
+        .unwrap();
+        assert!(!ws.reactions_superposed());
+    }
+}

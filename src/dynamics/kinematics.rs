@@ -43,7 +43,7 @@ pub fn forward_kinematics_positions(
 /// computed for). No early exit, so that the comparison vectorizes; it runs several times per
 /// step, almost always on equal vectors.
 #[inline]
-fn same_bits(a: &[f64], b: &[f64]) -> bool {
+pub(crate) fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len()
         && a.iter()
             .zip(b)
@@ -59,6 +59,7 @@ pub(crate) fn ensure_positions(ws: &mut DynamicsWorkspace, q: &[f64]) {
     }
     ws.velocities_valid = false;
     ws.velocity_products_omega = None;
+    ws.free_base = None;
     for j in 0..ws.joints.len() {
         let joint = &ws.joints[j];
         let k = &mut ws.joint_kinematics[j];
@@ -80,6 +81,7 @@ pub(crate) fn ensure_velocities(ws: &mut DynamicsWorkspace, q: &[f64], qd: &[f64
         return;
     }
     ws.velocity_products_omega = None;
+    ws.free_base = None;
     ws.v_body[0] = SpatialMotion::zero();
     for j in 0..ws.joints.len() {
         let joint = &ws.joints[j];

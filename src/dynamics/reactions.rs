@@ -13,7 +13,8 @@ use nalgebra::Vector3;
 use crate::model::Model;
 use crate::spatial::SpatialForce;
 
-use super::rnea::rnea;
+use super::kinematics::ensure_velocities;
+use super::rnea::{check_inputs, free_forces_match, rnea_core, rnea_superposed};
 use super::workspace::{DynamicsWorkspace, check_len};
 use super::{BaseMotion, DynamicsError};
 
@@ -69,6 +70,12 @@ impl JointReaction {
 /// the seat moving as `base` and the wrenches `f_ext` applied to the bodies (ground coordinates
 /// about the ground origin; muscle forces as point forces, bushings). `tau_scratch` receives the
 /// generalized forces the joints carry (full vector).
+///
+/// When the last [`rnea`](super::rnea::rnea) on `ws` ran without external wrenches at exactly this state (same
+/// bits of q, q̇, q̈ and `base`; the simulator's inverse dynamics just before), its joint
+/// forces are reused and only the external wrenches' subtree sums are subtracted (the RNEA is
+/// linear in them; a few additions and one transform per joint); otherwise a full RNEA runs. The two agree to round-off
+/// ([`DynamicsWorkspace::reactions_superposed`] tells which one ran).
 #[allow(clippy::too_many_arguments)]
 pub fn joint_reactions(
     model: &Model,
@@ -82,7 +89,15 @@ pub fn joint_reactions(
     out: &mut [JointReaction],
 ) -> Result<(), DynamicsError> {
     check_len("reactions", out.len(), ws.joints.len())?;
-    rnea(model, q, qd, qdd, base, f_ext, ws, tau_scratch)?;
+    check_inputs(model, ws, [q, qd, qdd, tau_scratch], f_ext)?;
+    // Recomputes the kinematics (and so clears the wrench-free forces) if (q, q̇) changed.
+    ensure_velocities(ws, q, qd);
+    ws.reactions_superposed = free_forces_match(ws, qdd, base);
+    if ws.reactions_superposed {
+        rnea_superposed(ws, f_ext, tau_scratch);
+    } else {
+        rnea_core(ws, qdd, base, f_ext, tau_scratch);
+    }
     for (j, r) in out.iter_mut().enumerate() {
         *r = reaction_of(ws, j);
     }

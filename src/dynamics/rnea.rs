@@ -10,7 +10,7 @@
 use crate::model::Model;
 use crate::spatial::{SpatialForce, SpatialMotion};
 
-use super::kinematics::ensure_velocities;
+use super::kinematics::{ensure_velocities, same_bits};
 use super::workspace::{DynamicsWorkspace, check_len};
 use super::{BaseMotion, DynamicsError};
 
@@ -32,6 +32,19 @@ pub fn rnea(
     ws: &mut DynamicsWorkspace,
     tau: &mut [f64],
 ) -> Result<(), DynamicsError> {
+    check_inputs(model, ws, [q, qd, qdd, tau], f_ext)?;
+    ensure_velocities(ws, q, qd);
+    rnea_core(ws, qdd, base, f_ext, tau);
+    Ok(())
+}
+
+/// Checks the workspace against the model and the sizes of `[q, q̇, q̈, τ]` and `f_ext`.
+pub(crate) fn check_inputs(
+    model: &Model,
+    ws: &DynamicsWorkspace,
+    [q, qd, qdd, tau]: [&[f64]; 4],
+    f_ext: Option<&[SpatialForce]>,
+) -> Result<(), DynamicsError> {
     ws.check_model(model)?;
     let n = ws.n_coordinates();
     check_len("q", q.len(), n)?;
@@ -41,8 +54,6 @@ pub fn rnea(
     if let Some(f) = f_ext {
         check_len("f_ext", f.len(), ws.n_bodies())?;
     }
-    ensure_velocities(ws, q, qd);
-    rnea_core(ws, qdd, base, f_ext, tau);
     Ok(())
 }
 
@@ -100,5 +111,66 @@ pub(crate) fn rnea_core(
             let f_parent = k.x_parent_child.apply_force(&f);
             ws.joint_force[pj] += f_parent;
         }
+    }
+    if f_ext.is_none() {
+        // Keep the wrench-free joint forces for the joint reactions at this state.
+        ws.free_joint_force.copy_from_slice(&ws.joint_force);
+        ws.free_qdd.copy_from_slice(qdd);
+        ws.free_base = Some(*base);
+    }
+}
+
+/// Whether `ws.free_joint_force` is valid for exactly these q̈ and base motion (same bits) at
+/// the workspace's current kinematics: the kinematics caches clear the key whenever they
+/// recompute, so a hit also means the same (q, q̇).
+pub(crate) fn free_forces_match(ws: &DynamicsWorkspace, qdd: &[f64], base: &BaseMotion) -> bool {
+    let Some(b) = &ws.free_base else {
+        return false;
+    };
+    let base_bits = |m: &BaseMotion| {
+        [m.angular_velocity, m.angular_acceleration, m.specific_force].map(|v| v.map(f64::to_bits))
+    };
+    base_bits(b) == base_bits(base) && same_bits(&ws.free_qdd, qdd)
+}
+
+/// The joint forces with the external wrenches `f_ext` by superposition on the wrench-free
+/// ones of the last `rnea` (valid only if [`free_forces_match`]): the RNEA is linear in the
+/// external wrenches, and a wrench on body b enters the force of every joint on b's path to
+/// ground, so `f_j = f_j^free − ᶜX_G* Σ_{b ∈ subtree(c)} f_b^ext` with c the joint's child.
+/// The subtree sums are accumulated in ground coordinates about the ground origin (where the
+/// wrenches are given: additions only) and each is moved to its child's coordinates once;
+/// the full RNEA instead moves each wrench to its body and the partial sums up the tree,
+/// so the two agree to round-off, not bit for bit. Writes `ws.joint_force` and `tau`
+/// [N·m or N] (full vector) as [`rnea`] does.
+pub(crate) fn rnea_superposed(
+    ws: &mut DynamicsWorkspace,
+    f_ext: Option<&[SpatialForce]>,
+    tau: &mut [f64],
+) {
+    let DynamicsWorkspace {
+        joints,
+        joint_kinematics,
+        x_ground_body,
+        joint_force,
+        free_joint_force,
+        subtree_wrench,
+        ..
+    } = ws;
+    match f_ext {
+        Some(fe) => subtree_wrench.copy_from_slice(fe),
+        None => subtree_wrench.fill(SpatialForce::zero()),
+    }
+    // Reverse topological order: every descendant of joint j's child has been added to its
+    // subtree sum before j is reached.
+    for j in (0..joints.len()).rev() {
+        let joint = &joints[j];
+        let w = subtree_wrench[joint.child];
+        let f = free_joint_force[j] - x_ground_body[joint.child].inverse_apply_force(&w);
+        joint_force[j] = f;
+        let k = &joint_kinematics[j];
+        for (d, &coord) in joint.coordinates.iter().enumerate() {
+            tau[coord] = k.s[d].dot(&f);
+        }
+        subtree_wrench[joint.parent] += w;
     }
 }

@@ -6,10 +6,10 @@ use nalgebra::{DMatrix, Vector3};
 use crate::model::Model;
 use crate::spatial::{SpatialForce, SpatialInertia, SpatialMotion, Transform};
 
-use super::DynamicsError;
 use super::bushing::BushingModel;
 use super::crba::CrbaPlan;
 use super::joint::{JointKinematics, JointModel};
+use super::{BaseMotion, DynamicsError};
 
 /// Tree description and scratch memory of the multibody algorithms.
 ///
@@ -57,6 +57,19 @@ pub struct DynamicsWorkspace {
     /// The seat angular velocity [rad/s] `velocity_products` were computed for; `None` when
     /// they are stale (cleared whenever the kinematics are recomputed).
     pub(crate) velocity_products_omega: Option<Vector3<f64>>,
+    /// Per joint, the force the parent exerts on the child in the last `rnea` without external
+    /// wrenches (child body coordinates [N·m, N]): the inertial, gravity and base-motion part
+    /// of the joint forces. The RNEA is linear in the external wrenches, so at the same
+    /// (q, q̇, q̈, base motion) the joint reactions add only the wrenches' subtree sums to these
+    /// (see [`super::reactions::joint_reactions`]).
+    pub(crate) free_joint_force: Vec<SpatialForce>,
+    /// The q̈ [rad/s² or m/s²] (full vector) `free_joint_force` was computed for.
+    pub(crate) free_qdd: Vec<f64>,
+    /// The base motion `free_joint_force` was computed for; `None` when stale (cleared, as
+    /// `velocity_products_omega`, whenever the kinematics are recomputed).
+    pub(crate) free_base: Option<BaseMotion>,
+    /// Whether the last `joint_reactions` took the superposition path.
+    pub(crate) reactions_superposed: bool,
 
     // ---- valid after crba ----
     /// Joint-space mass matrix over all coordinates [kg·m² / kg] (forward dynamics does not
@@ -193,6 +206,10 @@ impl DynamicsWorkspace {
             joint_force: vec![SpatialForce::zero(); nj],
             velocity_products: vec![(SpatialMotion::zero(), SpatialForce::zero()); nj],
             velocity_products_omega: None,
+            free_joint_force: vec![SpatialForce::zero(); nj],
+            free_qdd: vec![0.0; nc],
+            free_base: None,
+            reactions_superposed: false,
             mass_matrix: DMatrix::zeros(nc, nc),
             composite: vec![SpatialInertia::zero(); nb],
             crba_all: CrbaPlan::new(model, |_| true),
@@ -233,6 +250,13 @@ impl DynamicsWorkspace {
             )));
         }
         Ok(())
+    }
+
+    /// Whether the last [`super::joint_reactions`] reused the joint forces of a wrench-free
+    /// [`super::rnea`] at the same state and added only the external wrenches (superposition),
+    /// rather than running a full RNEA (for tests and diagnostics).
+    pub fn reactions_superposed(&self) -> bool {
+        self.reactions_superposed
     }
 
     /// Whether body `b` is in the subtree rooted at joint `j`'s child.
