@@ -242,7 +242,7 @@ impl Transform {
 
     /// A point of `a` in `b` [m].
     pub fn inverse_transform_point(&self, p_a: &Vector3<f64>) -> Vector3<f64> {
-        self.rotation.tr_mul(&(p_a - self.translation))
+        tr_mul3(&self.rotation, &(p_a - self.translation))
     }
 
     /// A free vector of `b` in `a`.
@@ -252,7 +252,7 @@ impl Transform {
 
     /// A free vector of `a` in `b`.
     pub fn inverse_transform_vector(&self, v_a: &Vector3<f64>) -> Vector3<f64> {
-        self.rotation.tr_mul(v_a)
+        tr_mul3(&self.rotation, v_a)
     }
 
     /// Motion expressed in `b` (at b's origin) re-expressed in `a` (at a's origin).
@@ -267,10 +267,11 @@ impl Transform {
     /// Motion expressed in `a` re-expressed in `b`.
     pub fn inverse_apply_motion(&self, m_a: &SpatialMotion) -> SpatialMotion {
         SpatialMotion {
-            angular: self.rotation.tr_mul(&m_a.angular),
-            linear: self
-                .rotation
-                .tr_mul(&(m_a.linear - self.translation.cross(&m_a.angular))),
+            angular: tr_mul3(&self.rotation, &m_a.angular),
+            linear: tr_mul3(
+                &self.rotation,
+                &(m_a.linear - self.translation.cross(&m_a.angular)),
+            ),
         }
     }
 
@@ -286,12 +287,28 @@ impl Transform {
     /// Force expressed in `a` re-expressed in `b`.
     pub fn inverse_apply_force(&self, f_a: &SpatialForce) -> SpatialForce {
         SpatialForce {
-            angular: self
-                .rotation
-                .tr_mul(&(f_a.angular - self.translation.cross(&f_a.linear))),
-            linear: self.rotation.tr_mul(&f_a.linear),
+            angular: tr_mul3(
+                &self.rotation,
+                &(f_a.angular - self.translation.cross(&f_a.linear)),
+            ),
+            linear: tr_mul3(&self.rotation, &f_a.linear),
         }
     }
+}
+
+/// `Rᵀ·v` for a 3×3 matrix, written out: the same sums in the same order as nalgebra's
+/// `r.tr_mul(v)` (each entry `(r₀ᵢv₀ + r₁ᵢv₁) + r₂ᵢv₂`, times an exact 1), so the same bits,
+/// without its generic matrix–matrix path (the hottest transform of the dynamics: every change
+/// of a vector from the parent's or ground's coordinates to a body's). nalgebra's `r * v` is
+/// left as it is: its column-by-column form vectorizes, and written out it is slower.
+#[inline]
+pub fn tr_mul3(r: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let (c0, c1, c2) = (r.column(0), r.column(1), r.column(2));
+    Vector3::new(
+        c0[0] * v[0] + c0[1] * v[1] + c0[2] * v[2],
+        c1[0] * v[0] + c1[1] * v[1] + c1[2] * v[2],
+        c2[0] * v[0] + c2[1] * v[1] + c2[2] * v[2],
+    )
 }
 
 /// Rotation matrix for a right-handed rotation by `angle` [rad] about the unit `axis` (Rodrigues).
