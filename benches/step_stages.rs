@@ -20,8 +20,13 @@ fn model_path() -> PathBuf {
     )
 }
 
-/// Time per internal step [s]: untimed (the FMU's path), and split by stage.
-fn measure(preset: PosturePreset, coupling: CouplingMode, steps: u64) -> (f64, StageTimes) {
+/// Steps per timed block of the untimed run.
+const BLOCK: u64 = 500;
+
+/// Time per internal step, untimed (the FMU's path), as the median and the best of blocks of
+/// [`BLOCK`] steps [s] (this VM's clock rate and neighbours vary from block to block; the best
+/// block is the least disturbed); and the stage split over `steps` timed steps.
+fn measure(preset: PosturePreset, coupling: CouplingMode, steps: u64) -> (f64, f64, StageTimes) {
     let neck = aviator_neck::model::osim::read_osim_file(&model_path()).expect("HYOID model");
     let params = Parameters {
         posture: preset,
@@ -34,16 +39,21 @@ fn measure(preset: PosturePreset, coupling: CouplingMode, steps: u64) -> (f64, S
     inputs.load_factor.z = -7.5;
     sim.set_inputs(inputs).expect("inputs");
     sim.advance(0.2).expect("settle");
-    let start = Instant::now();
-    for _ in 0..steps {
-        sim.advance(h).expect("step");
+    let mut blocks = Vec::new();
+    for _ in 0..steps.div_ceil(BLOCK) {
+        let start = Instant::now();
+        for _ in 0..BLOCK {
+            sim.advance(h).expect("step");
+        }
+        blocks.push(start.elapsed().as_secs_f64() / BLOCK as f64);
     }
-    let untimed = start.elapsed().as_secs_f64() / steps as f64;
+    blocks.sort_by(f64::total_cmp);
+    let (median, best) = (blocks[blocks.len() / 2], blocks[0]);
     let mut times = StageTimes::default();
     for _ in 0..steps {
         sim.advance_timed(h, &mut times).expect("step");
     }
-    (untimed, times)
+    (median, best, times)
 }
 
 /// OpenSim's static optimisation cost per frame [s], from `benches/opensim_so.py` (the slope
@@ -99,7 +109,7 @@ fn main() {
             "look-ahead, 24 independent rotations (Zhou)",
         ),
     ] {
-        let (untimed, times) = measure(preset, coupling, steps);
+        let (untimed, best, times) = measure(preset, coupling, steps);
         let total: f64 = times.seconds.iter().sum::<f64>() / times.steps as f64;
         println!("\n{label}, 7.5 G, {steps} steps of 1 ms:");
         println!("  {:<32} {:>9} {:>7}", "stage", "µs/step", "share");
@@ -112,9 +122,12 @@ fn main() {
         }
         println!("  {:<32} {:>9.2}", "sum of stages", total * 1e6);
         println!(
-            "  whole step, untimed: {:.2} µs; real-time factor at 1 kHz: {:.1}×",
+            "  whole step, untimed: median {:.2} µs, best {:.2} µs (blocks of {BLOCK} steps); \
+             real-time factor at 1 kHz: {:.1}× (median), {:.1}× (best)",
             untimed * 1e6,
-            1e-3 / untimed
+            best * 1e6,
+            1e-3 / untimed,
+            1e-3 / best
         );
         if coupling == CouplingMode::Coupled {
             per_step.push(untimed);
@@ -126,7 +139,7 @@ fn main() {
                 let ours = per_step.iter().cloned().fold(0.0, f64::max);
                 println!(
                     "\nOpenSim 4.6 StaticOptimization: {:.1} ms/frame; one whole step here \
-                     (slower posture) {:.2} µs: {:.0}× faster per frame",
+                     (slower posture, median) {:.2} µs: {:.0}× faster per frame",
                     so * 1e3,
                     ours * 1e6,
                     so / ours
