@@ -17,7 +17,9 @@ use crate::dynamics::{
 use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
 use crate::load_sharing::{LoadSharing, Settings as LoadSharingSettings};
 use crate::model::{Model, pilot};
-use crate::muscle::hill::{ForceBounds, HillMuscle, hill_muscles};
+use crate::muscle::hill::{
+    BoundsScratch, ForceBounds, HillMuscle, compute_bounds_in_passes, hill_muscles,
+};
 use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::spatial::SpatialForce;
 
@@ -452,6 +454,9 @@ struct Pipeline {
     paths: PathWorkspace,
     hill: Vec<HillMuscle>,
     bounds: Vec<ForceBounds>,
+    /// Fatigue capacity of each muscle this step [1].
+    capacity: Vec<f64>,
+    bounds_scratch: BoundsScratch,
     sharing: LoadSharing,
     /// The fatigue model, with its propagators over the internal step.
     fatigue_model: FixedStepFatigue,
@@ -700,6 +705,8 @@ impl Simulator {
             paths,
             hill,
             bounds: vec![ForceBounds::default(); n_muscles],
+            capacity: vec![1.0; n_muscles],
+            bounds_scratch: BoundsScratch::default(),
             sharing,
             fatigue_model,
             round_off_residual: ROUND_OFF_RESIDUAL,
@@ -1059,15 +1066,18 @@ impl Pipeline {
         muscle_paths(model, &self.q, &self.qd, &mut self.dws, &mut self.paths)
             .map_err(at("muscle paths"))?;
         clock.lap(2);
-        for m in 0..self.hill.len() {
-            self.bounds[m] = self.hill[m]
-                .bounds(
-                    self.paths.length[m],
-                    self.paths.lengthening_speed[m],
-                    self.fatigue[m].capacity(),
-                )
-                .map_err(at("muscle bounds"))?;
+        for (c, f) in self.capacity.iter_mut().zip(&self.fatigue) {
+            *c = f.capacity();
         }
+        compute_bounds_in_passes(
+            &self.hill,
+            &self.paths.length,
+            &self.paths.lengthening_speed,
+            &self.capacity,
+            &mut self.bounds_scratch,
+            &mut self.bounds,
+        )
+        .map_err(at("muscle bounds"))?;
         clock.lap(3);
 
         // 5. Load sharing over the muscle-driven coordinates; reserves carry what is unmet.

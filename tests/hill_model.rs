@@ -198,3 +198,36 @@ fn compute_bounds_fills_every_muscle_and_checks_lengths() {
         }
     );
 }
+
+proptest! {
+    #[test]
+    fn bounds_in_passes_are_the_per_muscle_bounds_bit_for_bit(
+        states in prop::collection::vec(
+            (30.0..900.0f64, 0.02..0.15f64, 0.0..0.3f64, 0.0..0.4f64, 0.1..1.7f64, -1.2..1.2f64, 0.0..=1.0f64),
+            1..12,
+        ),
+    ) {
+        // Muscles of different sizes and pennation at lengths across the curves' range, shortening
+        // fast (f_V floored at 0) to lengthening, fresh to exhausted.
+        let ms: Vec<Muscle> = states
+            .iter()
+            .map(|&(f0, l_opt, alpha, a_min, ..)| muscle(f0, l_opt, 0.1, alpha, a_min))
+            .collect();
+        let hs = hill_muscles(&ms).unwrap();
+        let l_mt: Vec<f64> = states.iter().map(|s| 0.1 + s.4 * s.1).collect();
+        let v_mt: Vec<f64> = states.iter().map(|s| s.5 * 10.0 * s.1).collect();
+        let cap: Vec<f64> = states.iter().map(|s| s.6).collect();
+        let mut out = vec![ForceBounds::default(); hs.len()];
+        let mut scratch = BoundsScratch::default();
+        compute_bounds_in_passes(&hs, &l_mt, &v_mt, &cap, &mut scratch, &mut out).unwrap();
+        for (i, h) in hs.iter().enumerate() {
+            prop_assert_eq!(out[i], h.bounds(l_mt[i], v_mt[i], cap[i]).unwrap());
+        }
+        // A bad state is the same named error as the sequential computation gives.
+        let mut bad = cap.clone();
+        let last = bad.len() - 1;
+        bad[last] = 1.5;
+        let err = compute_bounds_in_passes(&hs, &l_mt, &v_mt, &bad, &mut scratch, &mut out);
+        prop_assert_eq!(err, compute_bounds(&hs, &l_mt, &v_mt, &bad, &mut out));
+    }
+}

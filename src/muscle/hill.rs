@@ -237,19 +237,27 @@ impl HillMuscle {
         if !(capacity.is_finite() && (0.0..=1.0).contains(&capacity)) {
             return Err(self.state_error("fatigue capacity", capacity));
         }
-        let scale = self.max_isometric_force * kin.cos_pennation;
         let f_l = curves::active_force_length(kin.norm_length);
         let f_v = curves::force_velocity(kin.norm_velocity).max(0.0);
         let f_pe = curves::passive_force_length(kin.norm_length).max(0.0);
+        Ok(self.assemble(kin, [f_l, f_v, f_pe], capacity))
+    }
+
+    /// The bounds from the curve values `[f_L, f_V, f_PE]` (floored as in
+    /// [`Self::force_bounds`]) at `kin`, with a valid `capacity` [1].
+    #[inline]
+    fn assemble(&self, kin: &FibreKinematics, curves: [f64; 3], capacity: f64) -> ForceBounds {
+        let [f_l, f_v, f_pe] = curves;
+        let scale = self.max_isometric_force * kin.cos_pennation;
         let active_max = scale * f_l * f_v;
         let passive = scale * f_pe;
         let a_low = self.minimum_activation.min(capacity);
-        Ok(ForceBounds {
+        ForceBounds {
             active_max,
             passive,
             f_min: passive + a_low * active_max,
             f_max: passive + capacity * active_max,
-        })
+        }
     }
 
     /// [`Self::fibre_kinematics`] then [`Self::force_bounds`].
@@ -284,6 +292,83 @@ impl HillMuscle {
     }
 }
 
+/// Per-muscle values between the passes of [`compute_bounds_in_passes`]; sized on first use.
+#[derive(Debug, Clone, Default)]
+pub struct BoundsScratch {
+    kin: Vec<FibreKinematics>,
+    curves: Vec<[f64; 3]>,
+}
+
+/// [`compute_bounds`] curve by curve over all muscles: the fibre states first, then each curve
+/// for every muscle, then the bounds. Each pass is a loop of independent exp/ln calls, which the
+/// processor overlaps across muscles; one muscle after another leaves its divisions and library
+/// calls waiting on each other. The same arithmetic per muscle as [`HillMuscle::bounds`], so the
+/// same bits, and the same first error. Allocates only when `scratch` is first sized, or when it
+/// fails.
+pub fn compute_bounds_in_passes(
+    muscles: &[HillMuscle],
+    l_mt: &[f64],
+    v_mt: &[f64],
+    capacity: &[f64],
+    scratch: &mut BoundsScratch,
+    out: &mut [ForceBounds],
+) -> Result<(), HillError> {
+    let n = muscles.len();
+    check_lengths(n, l_mt, v_mt, capacity, out)?;
+    let rest = FibreKinematics {
+        length: 0.0,
+        velocity: 0.0,
+        norm_length: 1.0,
+        norm_velocity: 0.0,
+        cos_pennation: 1.0,
+    };
+    scratch.kin.resize(n, rest);
+    scratch.curves.resize(n, [0.0; 3]);
+    for (i, h) in muscles.iter().enumerate() {
+        scratch.kin[i] = h.fibre_kinematics(l_mt[i], v_mt[i])?;
+        if !(capacity[i].is_finite() && (0.0..=1.0).contains(&capacity[i])) {
+            return Err(h.state_error("fatigue capacity", capacity[i]));
+        }
+    }
+    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
+        c[0] = curves::active_force_length(k.norm_length);
+    }
+    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
+        c[1] = curves::force_velocity(k.norm_velocity).max(0.0);
+    }
+    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
+        c[2] = curves::passive_force_length(k.norm_length).max(0.0);
+    }
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = muscles[i].assemble(&scratch.kin[i], scratch.curves[i], capacity[i]);
+    }
+    Ok(())
+}
+
+fn check_lengths(
+    n: usize,
+    l_mt: &[f64],
+    v_mt: &[f64],
+    capacity: &[f64],
+    out: &[ForceBounds],
+) -> Result<(), HillError> {
+    for (what, got) in [
+        ("l_mt", l_mt.len()),
+        ("v_mt", v_mt.len()),
+        ("capacity", capacity.len()),
+        ("out", out.len()),
+    ] {
+        if got != n {
+            return Err(HillError::Length {
+                what,
+                got,
+                expected: n,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Hill parameters of every muscle of a model, in the model's order.
 pub fn hill_muscles(muscles: &[Muscle]) -> Result<Vec<HillMuscle>, HillError> {
     muscles.iter().map(HillMuscle::from_muscle).collect()
@@ -299,20 +384,7 @@ pub fn compute_bounds(
     out: &mut [ForceBounds],
 ) -> Result<(), HillError> {
     let n = muscles.len();
-    for (what, got) in [
-        ("l_mt", l_mt.len()),
-        ("v_mt", v_mt.len()),
-        ("capacity", capacity.len()),
-        ("out", out.len()),
-    ] {
-        if got != n {
-            return Err(HillError::Length {
-                what,
-                got,
-                expected: n,
-            });
-        }
-    }
+    check_lengths(n, l_mt, v_mt, capacity, out)?;
     for i in 0..n {
         out[i] = muscles[i].bounds(l_mt[i], v_mt[i], capacity[i])?;
     }
