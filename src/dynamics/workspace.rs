@@ -7,7 +7,6 @@ use crate::model::Model;
 use crate::spatial::{SpatialForce, SpatialInertia, SpatialMotion, Transform};
 
 use super::bushing::BushingModel;
-use super::crba::CrbaPlan;
 use super::joint::{JointKinematics, JointModel};
 use super::{BaseMotion, DynamicsError};
 
@@ -76,8 +75,6 @@ pub struct DynamicsWorkspace {
     /// use it: it computes the reduced one directly).
     pub mass_matrix: DMatrix<f64>,
     pub(crate) composite: Vec<SpatialInertia>,
-    /// The CRBA plan with every coordinate active (for [`super::crba`]).
-    pub(crate) crba_all: CrbaPlan,
 
     // ---- valid after bushing_forces ----
     /// Bushing wrench on every body, ground coordinates about the ground origin [N·m, N].
@@ -212,7 +209,6 @@ impl DynamicsWorkspace {
             reactions_superposed: false,
             mass_matrix: DMatrix::zeros(nc, nc),
             composite: vec![SpatialInertia::zero(); nb],
-            crba_all: CrbaPlan::new(model, |_| true),
             bushing_wrench: vec![SpatialForce::zero(); nb],
             subtree_wrench: vec![SpatialForce::zero(); nb],
             q_cache: vec![0.0; nc],
