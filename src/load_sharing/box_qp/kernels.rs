@@ -191,6 +191,7 @@ pub(crate) struct Capped<'a> {
     pub r: &'a [f64],
     /// ΔFᵢ = F_maxᵢ − F_minᵢ [N].
     pub range: &'a [f64],
+    /// The muscles' weights wᵢ = 1/ΔFᵢ² in the objective [1/N²].
     pub w: &'a [f64],
     /// The caps t·ΔFᵢ [N].
     pub hi: &'a [f64],
