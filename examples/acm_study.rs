@@ -5,10 +5,16 @@
 //! loads (joint compression, the net intersegmental moment Zhou et al. plot, the joint reaction
 //! moment), the unmet torque, the posture, and the most active muscles' activation and fatigue.
 //!
+//! The two postures run at the same time, each in its own thread with its own FMU instance
+//! (`--jobs 1` runs them one after the other). `--output-interval` thins the CSV rows and
+//! `--variables` picks its columns by name patterns; the figures always use every communication
+//! point.
+//!
 //! `cargo run --release --example acm_study -- [--fmu target/fmu/AviatorNeck.fmu] [--out out/acm]
-//! [--duration 300] [--step 0.01]` (scripts/study.sh builds the FMU and runs this).
+//! [--duration 300] [--step 0.01] [--output-interval 0.01] [--variables 'level.*,muscle.*.fatigued']
+//! [--postures look-ahead,check-6] [--jobs 2]` (scripts/study.sh builds the FMU and runs this).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[path = "common/study_series.rs"]
 mod study_series;
@@ -20,7 +26,13 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::traits::{FmiImport, FmiInstance};
+use indicatif::MultiProgress;
 use study_series::{Columns, Series, progress_bar};
+use wildmatch::WildMatch;
+
+/// The postures of the study: the name used for folders and `--postures`, and the
+/// `posture_preset` code.
+const POSTURES: [(&str, i32); 2] = [("look-ahead", 0), ("check-6", 1)];
 
 #[derive(Debug, Parser)]
 #[command(about = "300 s ACM study in the look-ahead and check-6 postures, through the FMU")]
@@ -37,6 +49,66 @@ struct Args {
     /// Communication step (s) (the FMU's internal step is 1 ms).
     #[arg(long, default_value_t = 0.01)]
     step: f64,
+    /// Interval between CSV rows (s), a whole multiple of --step; default: every step.
+    #[arg(long)]
+    output_interval: Option<f64>,
+    /// CSV columns beside time_s and gz_g: comma-separated FMU variable names, `*` matching any
+    /// text (for example `level.C7_T1.*,muscle.*.fatigued`); default: every Real input and output
+    /// and posture_held.
+    #[arg(long, value_delimiter = ',')]
+    variables: Vec<String>,
+    /// Postures to run (look-ahead, check-6).
+    #[arg(long, value_delimiter = ',', default_values_t = POSTURES.map(|p| p.0.to_string()))]
+    postures: Vec<String>,
+    /// Postures run at the same time, each in a thread of its own (1 or 2).
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+}
+
+/// What the CSV of one posture holds: every `rows_every`-th communication point, the columns of
+/// the full row (time, +Gz, the Real inputs, the Real outputs, posture_held) at `columns`.
+struct CsvPlan {
+    header: Vec<String>,
+    columns: Vec<usize>,
+    rows_every: usize,
+}
+
+impl CsvPlan {
+    /// Picks the columns of `full` (the names of the full row) matching `patterns` (all when
+    /// empty; time_s and gz_g always); an error names a pattern that matches nothing.
+    fn new(args: &Args, full: &[String]) -> Result<Self, String> {
+        let ratio = args.output_interval.unwrap_or(args.step) / args.step;
+        let rows_every = ratio.round();
+        if !(rows_every >= 1.0 && (ratio - rows_every).abs() < 1e-9 * ratio) {
+            return Err(format!(
+                "--output-interval = {} s is not a whole multiple (1, 2, ...) of --step = {} s",
+                args.output_interval.unwrap_or(f64::NAN),
+                args.step
+            ));
+        }
+        let mut columns: Vec<usize> = vec![0, 1];
+        if args.variables.is_empty() {
+            columns.extend(2..full.len());
+        } else {
+            let patterns: Vec<WildMatch> =
+                args.variables.iter().map(|p| WildMatch::new(p)).collect();
+            for (p, m) in args.variables.iter().zip(&patterns) {
+                if !full[2..].iter().any(|n| m.matches(n)) {
+                    return Err(format!(
+                        "--variables: `{p}` matches no variable of the FMU (names as in its \
+                         modelDescription.xml, `*` for any text)"
+                    ));
+                }
+            }
+            columns
+                .extend((2..full.len()).filter(|&i| patterns.iter().any(|m| m.matches(&full[i]))));
+        }
+        Ok(CsvPlan {
+            header: columns.iter().map(|&i| full[i].clone()).collect(),
+            columns,
+            rows_every: rows_every as usize,
+        })
+    }
 }
 
 fn main() {
@@ -57,20 +129,69 @@ fn run(args: &Args) -> Result<(), String> {
             args.duration
         ));
     }
-    let import: Fmi2Import = fmi::import::from_path(&args.fmu).map_err(|e| {
-        format!(
-            "{}: {e} (build it with `cargo run --release -p fmu-build`)",
-            args.fmu.display()
-        )
-    })?;
-    let profile = GProfile::acm_idealized();
-    for (code, name) in [(0, "look-ahead"), (1, "check-6")] {
-        let dir = args.out.join(name);
-        let s = simulate(&import, &profile, code, name, args, &dir)?;
-        s.figures(name, &profile.name, &dir)?;
-        println!("{name}: {}; results in {}", s.summary(), dir.display());
+    if !(1..=2).contains(&args.jobs) {
+        return Err(format!("--jobs = {} is outside 1..=2", args.jobs));
     }
-    Ok(())
+    let postures = args
+        .postures
+        .iter()
+        .map(|p| {
+            POSTURES
+                .iter()
+                .copied()
+                .find(|q| q.0 == p)
+                .ok_or_else(|| format!("--postures: `{p}` is not one of look-ahead, check-6"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let profile = GProfile::acm_idealized();
+    let bars = MultiProgress::new();
+    // Each posture loads the FMU itself: an importer's instances are not `Send`, and two loads
+    // keep the runs as independent as two host processes.
+    let one = |(name, code): (&str, i32)| -> Result<String, String> {
+        let import: Fmi2Import = fmi::import::from_path(&args.fmu).map_err(|e| {
+            format!(
+                "{}: {e} (build it with `cargo run --release -p fmu-build`)",
+                args.fmu.display()
+            )
+        })?;
+        let dir = args.out.join(name);
+        let s = simulate(&import, &profile, code, name, args, &dir, &bars)
+            .map_err(|e| format!("{name}: {e}"))?;
+        s.figures(name, &profile.name, &dir)
+            .map_err(|e| format!("{name}: {e}"))?;
+        Ok(format!(
+            "{name}: {}; results in {}",
+            s.summary(),
+            dir.display()
+        ))
+    };
+    let results: Vec<Result<String, String>> = if args.jobs == 1 {
+        postures.into_iter().map(one).collect()
+    } else {
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = postures
+                .into_iter()
+                .map(|p| scope.spawn(move || one(p)))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().unwrap_or_else(|_| Err("the run panicked".into())))
+                .collect()
+        })
+    };
+    // Every posture reports; a failed one does not hide what the other wrote.
+    let mut failed = Vec::new();
+    for r in results {
+        match r {
+            Ok(line) => println!("{line}"),
+            Err(e) => failed.push(e),
+        }
+    }
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(failed.join("\nacm_study: "))
+    }
 }
 
 fn simulate(
@@ -79,7 +200,8 @@ fn simulate(
     posture_code: i32,
     name: &str,
     args: &Args,
-    dir: &std::path::Path,
+    dir: &Path,
+    bars: &MultiProgress,
 ) -> Result<Series, String> {
     let md = import.model_description();
     let vr = |n: &str| {
@@ -119,14 +241,17 @@ fn simulate(
     header.extend(input_names.iter().cloned());
     header.extend(output_names.iter().cloned());
     header.push("posture_held".to_string());
-    let mut log = CsvLog::create(&dir.join("outputs.csv"), &header).map_err(|e| e.to_string())?;
+    let plan = CsvPlan::new(args, &header)?;
+    let mut log =
+        CsvLog::create(&dir.join("outputs.csv"), &plan.header).map_err(|e| e.to_string())?;
     let n = (args.duration / args.step).round() as usize;
-    let bar = progress_bar(n, name)?;
+    let bar = bars.add(progress_bar(n, name)?);
     let mut u = vec![0.0; input_vrs.len()];
     let mut y = vec![0.0; output_vrs.len()];
     let mut held = [0];
     let mut s = Series::new(n + 1, columns);
     let mut row = vec![0.0; header.len()];
+    let mut picked = vec![0.0; plan.columns.len()];
     for k in 0..=n {
         let t = k as f64 * args.step;
         if k > 0 {
@@ -150,7 +275,12 @@ fn simulate(
         row[2..2 + u.len()].copy_from_slice(&u);
         row[2 + u.len()..2 + u.len() + y.len()].copy_from_slice(&y);
         row[header.len() - 1] = f64::from(held[0]);
-        log.row(&row).map_err(|e| e.to_string())?;
+        if k % plan.rows_every == 0 {
+            for (p, &c) in picked.iter_mut().zip(&plan.columns) {
+                *p = row[c];
+            }
+            log.row(&picked).map_err(|e| e.to_string())?;
+        }
         s.push(t, gz, &y, held[0] != 0);
     }
     bar.finish();

@@ -2,6 +2,7 @@
 //! wrote) and PNG line plots.
 
 use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
@@ -29,15 +30,21 @@ pub enum ReportError {
 }
 
 /// A CSV file written one row at a time, flushed every `flush_every` rows and on drop.
+///
+/// Numbers are written in the shortest form that reads back to the same `f64` (the `ryu`
+/// algorithm, the same digits as Rust's `{:?}`), straight into the file's buffer: formatting
+/// was a fifth of the main study's wall time when each number went through `format!`.
 pub struct CsvLog {
     path: PathBuf,
-    writer: csv::Writer<File>,
+    writer: BufWriter<File>,
+    number: ryu::Buffer,
     rows: usize,
     flush_every: usize,
 }
 
 impl CsvLog {
-    /// Creates the file (and its folder) and writes the header.
+    /// Creates the file (and its folder) and writes the header (names quoted where CSV needs
+    /// it).
     pub fn create(path: &Path, header: &[String]) -> Result<Self, ReportError> {
         let err = |e: &dyn std::fmt::Display| ReportError::Write {
             path: path.to_path_buf(),
@@ -46,38 +53,49 @@ impl CsvLog {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
         }
-        let mut writer = csv::Writer::from_path(path).map_err(|e| err(&e))?;
-        writer.write_record(header).map_err(|e| err(&e))?;
+        let mut head = csv::Writer::from_writer(Vec::new());
+        head.write_record(header).map_err(|e| err(&e))?;
+        let head = head.into_inner().map_err(|e| err(&e))?;
+        let mut writer =
+            BufWriter::with_capacity(1 << 16, File::create(path).map_err(|e| err(&e))?);
+        writer.write_all(&head).map_err(|e| err(&e))?;
         Ok(CsvLog {
             path: path.to_path_buf(),
             writer,
+            number: ryu::Buffer::new(),
             rows: 0,
             flush_every: 100,
         })
     }
 
-    /// Appends one row of numbers (written with full precision).
+    /// Appends one row of numbers (each in its shortest round-trip form).
     pub fn row(&mut self, values: &[f64]) -> Result<(), ReportError> {
-        let err = |e: &dyn std::fmt::Display| ReportError::Write {
-            path: self.path.clone(),
-            message: e.to_string(),
-        };
-        self.writer
-            .write_record(values.iter().map(|v| format!("{v:?}")))
-            .map_err(|e| err(&e))?;
+        let mut line = Ok(());
+        for (i, v) in values.iter().enumerate() {
+            let sep: &[u8] = if i == 0 { b"" } else { b"," };
+            line = line
+                .and_then(|()| self.writer.write_all(sep))
+                .and_then(|()| self.writer.write_all(self.number.format(*v).as_bytes()));
+        }
+        line.and_then(|()| self.writer.write_all(b"\n"))
+            .map_err(|e| self.error(&e))?;
         self.rows += 1;
         if self.rows.is_multiple_of(self.flush_every) {
-            self.writer.flush().map_err(|e| err(&e))?;
+            self.flush()?;
         }
         Ok(())
     }
 
     /// Flushes what is buffered.
     pub fn flush(&mut self) -> Result<(), ReportError> {
-        self.writer.flush().map_err(|e| ReportError::Write {
+        self.writer.flush().map_err(|e| self.error(&e))
+    }
+
+    fn error(&self, e: &std::io::Error) -> ReportError {
+        ReportError::Write {
             path: self.path.clone(),
             message: e.to_string(),
-        })
+        }
     }
 }
 
@@ -187,6 +205,41 @@ mod tests {
             std::fs::read_to_string(&f).unwrap(),
             "t,x\n0.0,1.5\n0.1,-2.0\n"
         );
+    }
+
+    #[test]
+    fn csv_numbers_read_back_to_the_same_bits() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("n.csv");
+        let values = [
+            0.1 + 0.2,
+            -1.0 / 3.0,
+            1e-300,
+            f64::MIN_POSITIVE / 3.0,
+            f64::MAX,
+            123456789.0,
+            -0.0,
+            f64::INFINITY,
+        ];
+        {
+            let mut log = CsvLog::create(&f, &["a,b".into(), "c".into()]).unwrap();
+            log.row(&values).unwrap();
+            log.row(&[f64::NAN]).unwrap();
+        }
+        let text = std::fs::read_to_string(&f).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("\"a,b\",c"));
+        let back: Vec<f64> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(back.len(), values.len());
+        for (b, v) in back.iter().zip(&values) {
+            assert_eq!(b.to_bits(), v.to_bits(), "{v:?} came back as {b:?}");
+        }
+        assert!(lines.next().unwrap().parse::<f64>().unwrap().is_nan());
     }
 
     #[test]
