@@ -48,8 +48,8 @@ use serde::Serialize;
 use thiserror::Error;
 
 use crate::dynamics::{
-    BaseMotion, CoordinateRole, CouplingMode, DynamicsWorkspace, ReducedDynamics, bushing_forces,
-    rnea,
+    BaseMotion, CoordinateRole, CouplingMode, DynamicsWorkspace, ReducedDynamics, RequiredForces,
+    required_forces,
 };
 use crate::load_sharing::{Criterion, LoadSharing, Settings, SolverKind};
 use crate::model::{Model, MotionType};
@@ -527,27 +527,24 @@ impl Inspector {
         let cp = &self.reduced.coupling;
         let base = BaseMotion::at_rest(gravity);
         let (mut tau_id, mut tau_passive) = (vec![0.0; n], vec![0.0; n]);
-        rnea(
+        let mut required = vec![0.0; n];
+        let mut required_red = vec![0.0; cp.n_reduced()];
+        required_forces(
             model,
+            cp,
             &q,
             &qd,
             &qdd,
             &base,
-            None,
             &mut self.dws,
-            &mut tau_id,
+            RequiredForces {
+                inverse_dynamics: &mut tau_id,
+                passive: &mut tau_passive,
+                full: &mut required,
+                reduced: &mut required_red,
+            },
         )
         .map_err(stage("inverse dynamics"))?;
-        bushing_forces(model, &q, &qd, &mut self.dws, &mut tau_passive)
-            .map_err(stage("bushings"))?;
-        let required: Vec<f64> = tau_id
-            .iter()
-            .zip(&tau_passive)
-            .map(|(a, b)| a - b)
-            .collect();
-        let mut required_red = vec![0.0; cp.n_reduced()];
-        cp.reduce_forces(&required, &mut required_red)
-            .map_err(stage("inverse dynamics"))?;
 
         muscle_paths(model, &q, &qd, &mut self.dws, &mut self.pws).map_err(stage("paths"))?;
         let independent = self.independent_names();

@@ -51,12 +51,14 @@
 
 mod box_qp;
 mod clarabel;
+pub mod coordinate_rows;
 mod dense;
 mod fast;
 pub mod kinetic_metric;
 pub mod kkt;
 
 pub use clarabel::ClarabelSolver;
+pub use coordinate_rows::CoordinateSharing;
 pub use fast::FastSolver;
 pub use kinetic_metric::KineticMetric;
 

@@ -1,4 +1,6 @@
-//! The [`Simulator`]: one neck model, its [`State`], and the step pipeline (see the crate docs).
+//! The [`Simulator`]: one neck model, its [`State`], and the step pipeline (see the crate docs):
+//! `sim/pipeline.rs` holds the stages, each owned by the part it runs on, and `Pipeline::step`
+//! runs them in order; an internal step that fails says which stage and why ([`StepError`]).
 //!
 //! This is the only type the FMI layer talks to. Its interface (the [`Inputs`], [`Parameters`],
 //! [`Outputs`] and [`State`] types and the methods of [`Simulator`]) is the contract between the
@@ -9,24 +11,21 @@ use std::time::Instant;
 use nalgebra::Vector3;
 use thiserror::Error;
 
-use crate::control::PdController;
-use crate::dynamics::kinematics::ensure_positions;
-use crate::dynamics::{
-    BaseMotion, CoordinateLimits, Coupling, CouplingMode, DynamicsWorkspace, JointReaction,
-    ReducedDynamics, bushing_forces, joint_reactions, rnea, semi_implicit_euler, stable_frequency,
-};
-use crate::fatigue::{
-    FatigueError, FatigueModel, FatigueSettings, FixedStepFatigue, MuscleFatigue,
-};
-use crate::load_sharing::{Criterion, KineticMetric, LoadSharing, Settings as LoadSharingSettings};
+use crate::dynamics::CouplingMode;
+use crate::fatigue::{FatigueError, FatigueSettings, MuscleFatigue};
+use crate::load_sharing::Criterion;
 use crate::model::Model;
 use crate::model::pilot::{self, Helmet, PilotError, PilotSettings, PosturePreset, PostureTarget};
-use crate::muscle::hill::{
-    BoundsScratch, ForceBounds, HillMuscle, compute_bounds_in_passes, hill_muscles,
-};
-use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::range::{Num, OutOfRange, check_range};
-use crate::spatial::SpatialForce;
+
+mod pipeline;
+mod step_error;
+
+use pipeline::{NoClock, Pipeline, StageClock};
+pub use step_error::{Stage, StepError};
+
+/// The thresholds of [`Outputs::posture_held`] on the unmet torque, owned by the load sharing.
+pub use crate::load_sharing::coordinate_rows::{POSTURE_UNMET_ALLOWANCE, POSTURE_UNMET_FRACTION};
 
 /// Names of the 8 cervical levels, top to bottom, as the outputs are numbered.
 pub const CERVICAL_LEVELS: [&str; 8] = [
@@ -427,11 +426,6 @@ pub struct Simulator {
     pipe: Pipeline,
 }
 
-/// Reports that a muscle can no longer hold the posture when its coordinate's unmet torque
-/// exceeds this fraction of the torque required there (1) ...
-pub const POSTURE_UNMET_FRACTION: f64 = 0.05;
-/// ... plus this absolute allowance for round-off and near-zero requirements (N·m).
-pub const POSTURE_UNMET_ALLOWANCE: f64 = 0.05;
 /// With [`FailureMode::HeadMoves`] the posture also counts as lost while the head is further
 /// than this from its target orientation (rad): 2°.
 pub const POSTURE_ERROR_ALLOWANCE: f64 = 2.0 * std::f64::consts::PI / 180.0;
@@ -440,108 +434,6 @@ pub const POSTURE_ERROR_ALLOWANCE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 /// call returns in seconds (about 13 s at the measured 13 µs per step) and a host is never held
 /// for hours by one legal-looking step: 10⁶ steps, 1000 s with the default 1 ms internal step.
 pub const MAX_INTERNAL_STEPS_PER_ADVANCE: u64 = 1_000_000;
-
-/// Largest torque-balance residual of the load sharing, relative to the largest required
-/// generalized force (at least 1 N·m), that counts as round-off (≈ 450 ε: a sum of 72 products
-/// and a subtraction), so forward dynamics returns the PD accelerations unchanged.
-const ROUND_OFF_RESIDUAL: f64 = 1e-13;
-
-/// Everything derived from the model, sized once; the stages of the step pipeline run on it.
-#[derive(Debug)]
-struct Pipeline {
-    dws: DynamicsWorkspace,
-    reduced: ReducedDynamics,
-    paths: PathWorkspace,
-    hill: Vec<HillMuscle>,
-    bounds: Vec<ForceBounds>,
-    /// Fatigue capacity of each muscle this step (1).
-    capacity: Vec<f64>,
-    bounds_scratch: BoundsScratch,
-    sharing: LoadSharing,
-    /// The fatigue model, with its propagators over the internal step.
-    fatigue_model: FixedStepFatigue,
-    /// [`ROUND_OFF_RESIDUAL`]; tests set it negative to force the full forward dynamics.
-    round_off_residual: f64,
-    fatigue: Vec<MuscleFatigue>,
-    /// The suprahyoid muscles that [`Parameters::suprahyoid`] changes (none when as in the model).
-    suprahyoid: Vec<usize>,
-    suprahyoid_mode: SuprahyoidMode,
-    pd: PdController,
-    /// Reduced indices of the coordinates the muscles span (rows of the load-sharing problem).
-    muscle_coords: Vec<usize>,
-    /// Reduced indices driven by PD joint torques directly (the torso).
-    torque_coords: Vec<usize>,
-    /// With all rotations independent: how the reserves are reported per coupled coordinate.
-    report: Option<CoupledReport>,
-    /// Joint index of each cervical level, in [`CERVICAL_LEVELS`] order.
-    level_joints: [usize; 8],
-    skull: usize,
-    /// Posture target per reduced coordinate (rad).
-    q_ref: Vec<f64>,
-    zeros_red: Vec<f64>,
-    // Per-step buffers (full coordinates unless `_red`).
-    q: Vec<f64>,
-    qd: Vec<f64>,
-    qdd: Vec<f64>,
-    tau_id: Vec<f64>,
-    tau_passive: Vec<f64>,
-    tau_scratch: Vec<f64>,
-    tau_required_red: Vec<f64>,
-    qdd_des_red: Vec<f64>,
-    tau_applied_red: Vec<f64>,
-    residual_red: Vec<f64>,
-    qdd_red: Vec<f64>,
-    wrench: Vec<SpatialForce>,
-    reactions: Vec<JointReaction>,
-    /// Net intersegmental loads: the joint reactions with no force element applied.
-    net_reactions: Vec<JointReaction>,
-    /// What happens to the torque the muscles cannot supply.
-    failure: FailureMode,
-    /// Where the load factor input is measured (aircraft body axes, m).
-    load_factor_point: Vector3<f64>,
-    /// Joint-limit springs on the reduced coordinates ([`FailureMode::HeadMoves`] only: with
-    /// the reserves the posture never leaves its target, which is inside the ranges).
-    limits: Option<CoordinateLimits>,
-    /// Their generalized forces this step, reduced coordinates (N·m).
-    tau_limit_red: Vec<f64>,
-    /// The reserves' kinetic-energy metric ([`FailureMode::HeadMoves`] only).
-    metric: Option<KineticMetric>,
-    /// The reserve torque of each muscle-driven row this step (N·m).
-    reserve: nalgebra::DVector<f64>,
-    /// Skull orientation in the seat frame at the posture target.
-    head_target: nalgebra::Matrix3<f64>,
-    /// Its pitch, roll and yaw (rad), as [`zxy_angles`].
-    head_target_angles: Vector3<f64>,
-}
-
-/// Splits the reduced coordinates of `cp` into those some muscle spans (rows of the load-sharing
-/// problem) and the rest (driven by PD joint torques: the torso joint carries every neck
-/// muscle's origin and insertion, so no muscle has a moment arm about it).
-fn muscle_driven(
-    cp: &Coupling,
-    paths: &PathWorkspace,
-    n_muscles: usize,
-) -> (Vec<usize>, Vec<usize>) {
-    let mut muscle_coords = Vec::new();
-    let mut torque_coords = Vec::new();
-    for (r, &full) in cp.independent.iter().enumerate() {
-        let spanned = (0..n_muscles).any(|m| {
-            paths.spanned_coordinates(m).iter().any(|&c| {
-                c == full
-                    || cp
-                        .entries
-                        .iter()
-                        .any(|&(i, col, v)| i == c && col == r && v != 0.0)
-            })
-        });
-        if spanned {
-            muscle_coords.push(r)
-        } else {
-            torque_coords.push(r)
-        }
-    }
-    (muscle_coords, torque_coords)
-}
 
 /// Refuses PD gains that the semi-implicit Euler step makes diverge.
 ///
@@ -590,18 +482,6 @@ pub struct StageTimes {
     pub steps: u64,
 }
 
-/// Marks the end of each stage of a step; the untimed path compiles to nothing.
-trait StageClock {
-    fn lap(&mut self, stage: usize);
-}
-
-struct NoClock;
-
-impl StageClock for NoClock {
-    #[inline(always)]
-    fn lap(&mut self, _stage: usize) {}
-}
-
 struct Laps<'a> {
     times: &'a mut StageTimes,
     last: Instant,
@@ -613,27 +493,6 @@ impl StageClock for Laps<'_> {
         self.times.seconds[stage] += (now - self.last).as_secs_f64();
         self.last = now;
     }
-}
-
-/// Maps reserves on independent rotations onto the model's coupled coordinates (τ_c = Cᵀ·τ).
-#[derive(Debug)]
-struct CoupledReport {
-    coupling: Coupling,
-    /// Coupled-reduced index of each `unmet_torque` output.
-    rows: Vec<usize>,
-    /// Reserves as full generalized forces (N·m).
-    full: Vec<f64>,
-    /// Their coupled-reduced forces (N·m).
-    reduced: Vec<f64>,
-}
-
-/// Prefixes an error with the pipeline stage it came from.
-fn at<E: std::fmt::Display>(stage: &'static str) -> impl FnOnce(E) -> String {
-    move |err| format!("{stage}: {err}")
-}
-
-fn model_err(stage: &str, e: impl std::fmt::Display) -> SimError {
-    SimError::Model(format!("{stage}: {e}"))
 }
 
 impl Simulator {
@@ -655,143 +514,15 @@ impl Simulator {
         }
         check_pd_stability(params.kp, params.kd, params.internal_step)?;
         let model = pilot::assemble_pilot(&neck, &params.pilot())?;
-        let dws = DynamicsWorkspace::new(&model).map_err(|e| model_err("dynamics", e))?;
-        let reduced = ReducedDynamics::new(&model, params.coupling)
-            .map_err(|e| model_err("coordinates", e))?;
-        let nr = reduced.coupling.n_reduced();
-        let paths = PathWorkspace::new(&model, &dws, Some(&reduced.coupling))
-            .map_err(|e| model_err("muscle paths", e))?;
-        let hill = hill_muscles(&model.muscles).map_err(|e| model_err("muscles", e))?;
-        let n_muscles = model.muscles.len();
-
-        let (muscle_coords, torque_coords) = muscle_driven(&reduced.coupling, &paths, n_muscles);
-        let coupled = match params.coupling {
-            CouplingMode::Coupled => None,
-            CouplingMode::AllIndependent => Some(
-                Coupling::new(&model, CouplingMode::Coupled)
-                    .map_err(|e| model_err("coordinates", e))?,
-            ),
-        };
-        let (report_coupling, report_rows) = match &coupled {
-            None => (&reduced.coupling, muscle_coords.clone()),
-            Some(c) => (c, muscle_driven(c, &paths, n_muscles).0),
-        };
-        let controlled: Vec<String> = report_rows
-            .iter()
-            .map(|&r| {
-                model.coordinates[report_coupling.independent[r]]
-                    .name
-                    .clone()
-            })
-            .collect();
-        let report = coupled.map(|coupling| CoupledReport {
-            reduced: vec![0.0; coupling.independent.len()],
-            full: vec![0.0; model.coordinates.len()],
-            rows: report_rows,
-            coupling,
-        });
-
-        let f0: Vec<f64> = model
-            .muscles
-            .iter()
-            .map(|m| m.max_isometric_force)
-            .collect();
-        let settings = LoadSharingSettings {
-            criterion: params.criterion,
-            ..LoadSharingSettings::default()
-        };
-        let mut sharing = LoadSharing::new(muscle_coords.len(), &f0, settings)
-            .map_err(|e| model_err("load sharing", e))?;
-        // The same rate for every muscle (the fatigue-weighted criterion's weights), set once.
-        sharing
-            .problem_mut()
-            .fatigue_rate
-            .fill(params.fatigue.fatigue_rate);
-        let fatigue_model = FatigueModel::from_settings(&params.fatigue)
-            .and_then(|m| FixedStepFatigue::new(m, params.internal_step))
-            .map_err(|e| model_err("fatigue", e))?;
-        let fatigue = vec![MuscleFatigue::rested(fatigue_model.model()); n_muscles];
-
-        let joint = |name: &str| {
-            model
-                .joints
-                .iter()
-                .position(|j| j.name == name)
-                .ok_or_else(|| SimError::Model(format!("the model has no joint \"{name}\"")))
-        };
-        let mut level_joints = [0; 8];
-        for (k, name) in CERVICAL_JOINTS.iter().enumerate() {
-            level_joints[k] = joint(name)?;
-        }
-        let skull = model
-            .body_index(pilot::SKULL_BODY)
-            .ok_or_else(|| SimError::Model("the model has no body \"skull\"".into()))?;
-
-        let n = model.coordinates.len();
-        let n_rows = muscle_coords.len();
-        let nj = model.joints.len();
-        let nb = model.bodies.len();
-        let mut pipe = Pipeline {
-            dws,
-            reduced,
-            paths,
-            hill,
-            bounds: vec![ForceBounds::default(); n_muscles],
-            capacity: vec![1.0; n_muscles],
-            bounds_scratch: BoundsScratch::default(),
-            sharing,
-            fatigue_model,
-            round_off_residual: ROUND_OFF_RESIDUAL,
-            fatigue,
-            suprahyoid: match params.suprahyoid {
-                SuprahyoidMode::AsInModel => Vec::new(),
-                _ => (0..n_muscles)
-                    .filter(|&m| pilot::is_suprahyoid(&model.muscles[m].name))
-                    .collect(),
-            },
-            suprahyoid_mode: params.suprahyoid,
-            pd: PdController::new(params.kp, params.kd),
-            muscle_coords,
-            torque_coords,
-            report,
-            level_joints,
-            skull,
-            q_ref: vec![0.0; nr],
-            zeros_red: vec![0.0; nr],
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            qdd: vec![0.0; n],
-            tau_id: vec![0.0; n],
-            tau_passive: vec![0.0; n],
-            tau_scratch: vec![0.0; n],
-            tau_required_red: vec![0.0; nr],
-            qdd_des_red: vec![0.0; nr],
-            tau_applied_red: vec![0.0; nr],
-            residual_red: vec![0.0; nr],
-            qdd_red: vec![0.0; nr],
-            wrench: vec![SpatialForce::zero(); nb],
-            reactions: vec![JointReaction::default(); nj],
-            net_reactions: vec![JointReaction::default(); nj],
-            failure: params.failure,
-            load_factor_point: params.load_factor_point,
-            limits: None,
-            tau_limit_red: vec![0.0; nr],
-            metric: (params.failure == FailureMode::HeadMoves)
-                .then(|| KineticMetric::new(n_rows, n_muscles, nr)),
-            reserve: nalgebra::DVector::zeros(n_rows),
-            head_target: nalgebra::Matrix3::identity(),
-            head_target_angles: Vector3::zeros(),
-        };
+        let (pipe, controlled) = Pipeline::new(&model, &params)?;
         let inputs = Inputs::default();
-        pipe.set_targets(&model, &params, &inputs)?;
-        if params.failure == FailureMode::HeadMoves {
-            pipe.limits = Some(pipe.joint_limits(&model, params.internal_step)?);
-        }
+        let n_muscles = model.muscles.len();
+        let nr = pipe.control.q_ref.len();
         // Start at rest in the target posture.
         let state = State {
             time: start_time,
             steps: 0,
-            q: pipe.q_ref.clone(),
+            q: pipe.control.q_ref.clone(),
             qd: vec![0.0; nr],
             fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_muscles],
             activation: vec![0.0; n_muscles],
@@ -824,9 +555,9 @@ impl Simulator {
         // Outputs at the start: the pipeline evaluated at the initial state, without advancing.
         sim.pipe
             .evaluate(&sim.model, &sim.inputs, &sim.state, &mut sim.outputs)
-            .map_err(|reason| SimError::StepFailed {
+            .map_err(|e| SimError::StepFailed {
                 time: start_time,
-                reason,
+                reason: e.to_string(),
             })?;
         Ok(sim)
     }
@@ -926,7 +657,10 @@ impl Simulator {
                     dt,
                     clock,
                 )
-                .map_err(|reason| SimError::StepFailed { time, reason })?;
+                .map_err(|e| SimError::StepFailed {
+                    time,
+                    reason: e.to_string(),
+                })?;
             self.state.steps += 1;
             *steps += 1;
             // t = t0 + k·dt, no accumulated drift; the last step lands exactly on t_end.
@@ -961,7 +695,7 @@ impl Simulator {
                 "state sizes differ from this model's".into(),
             ));
         }
-        let mut fatigue = self.pipe.fatigue.clone();
+        let mut fatigue = self.pipe.fatigue.muscles.clone();
         for (m, f) in fatigue.iter_mut().enumerate() {
             let k = MuscleFatigue::N_VALUES;
             f.read_values(&state.fatigue[m * k..(m + 1) * k])
@@ -969,23 +703,21 @@ impl Simulator {
                     SimError::BadState(format!("muscle {}: {e}", self.model.muscles[m].name))
                 })?;
         }
-        self.pipe.fatigue = fatigue;
+        self.pipe.fatigue.muscles = fatigue;
         self.state = state.clone();
         self.pipe
             .evaluate(&self.model, &self.inputs, &self.state, &mut self.outputs)
-            .map_err(|reason| SimError::StepFailed {
+            .map_err(|e| SimError::StepFailed {
                 time: self.state.time,
-                reason,
+                reason: e.to_string(),
             })
     }
 
     fn write_fatigue_state(&mut self) -> Result<(), SimError> {
-        let k = MuscleFatigue::N_VALUES;
-        for (m, f) in self.pipe.fatigue.iter().enumerate() {
-            f.write_values(&mut self.state.fatigue[m * k..(m + 1) * k])
-                .map_err(|e| SimError::BadState(e.to_string()))?;
-        }
-        Ok(())
+        self.pipe
+            .fatigue
+            .write(&mut self.state)
+            .map_err(|e| SimError::BadState(e.to_string()))
     }
 }
 
@@ -1032,397 +764,6 @@ fn rotation_angle(r: &nalgebra::Matrix3<f64>) -> f64 {
     s.atan2(c)
 }
 
-impl Pipeline {
-    fn set_targets(
-        &mut self,
-        model: &Model,
-        params: &Parameters,
-        inputs: &Inputs,
-    ) -> Result<(), SimError> {
-        let target = match params.posture {
-            PosturePreset::Custom => inputs.posture,
-            preset => pilot::posture_targets(preset),
-        };
-        let q_full = pilot::coordinate_targets(model, &target)?;
-        let cp = &self.reduced.coupling;
-        cp.reduced_from_full(&q_full, &mut self.q_ref)
-            .map_err(|e| model_err("posture targets", e))?;
-        // The head orientation the target means (the couplers' own map of q_ref, which is
-        // what the PD controller tracks).
-        cp.expand_positions(&self.q_ref, &mut self.q)
-            .map_err(|e| model_err("posture targets", e))?;
-        ensure_positions(&mut self.dws, &self.q);
-        self.head_target = self.dws.x_ground_body[self.skull].rotation;
-        self.head_target_angles = zxy_angles(&self.head_target);
-        Ok(())
-    }
-
-    /// Joint-limit springs on every reduced coordinate, each with its range and its effective
-    /// inertia at the posture target (see [`crate::dynamics::coordinate_limit`]).
-    fn joint_limits(&mut self, model: &Model, h: f64) -> Result<CoordinateLimits, SimError> {
-        let cp = &self.reduced.coupling;
-        cp.expand_positions(&self.q_ref, &mut self.q)
-            .map_err(|e| model_err("joint limits", e))?;
-        let ranges: Vec<[f64; 2]> = cp
-            .independent
-            .iter()
-            .map(|&i| model.coordinates[i].range)
-            .collect();
-        self.reduced
-            .mass_matrix(model, &self.q, &mut self.dws)
-            .map_err(|e| model_err("joint limits", e))?;
-        let inverse = self
-            .reduced
-            .mass_reduced
-            .clone()
-            .try_inverse()
-            .ok_or_else(|| SimError::Model("joint limits: the mass matrix is singular".into()))?;
-        let inertia: Vec<f64> = (0..ranges.len()).map(|r| 1.0 / inverse[(r, r)]).collect();
-        let omega = stable_frequency(ranges.len(), h);
-        CoordinateLimits::new(&ranges, &inertia, omega, h).map_err(|e| model_err("joint limits", e))
-    }
-
-    /// The seat's motion from the inputs, the load factor moved from where it is measured
-    /// (`r`, aircraft body axes, m) to the seat: f_seat = f_r − ω̇ × r − ω × (ω × r).
-    fn base_motion(inputs: &Inputs, r: &Vector3<f64>) -> BaseMotion {
-        let (w, dw) = (&inputs.angular_velocity, &inputs.angular_acceleration);
-        let transfer = dw.cross(r) + w.cross(&w.cross(r));
-        BaseMotion {
-            angular_velocity: aircraft_to_model(w),
-            angular_acceleration: aircraft_to_model(dw),
-            specific_force: aircraft_to_model(&(inputs.load_factor * STANDARD_GRAVITY - transfer)),
-        }
-    }
-
-    /// Stages 1–5 and 8 at the current state with zero step length: fills the outputs
-    /// (used at start and after a state is restored).
-    fn evaluate(
-        &mut self,
-        model: &Model,
-        inputs: &Inputs,
-        state: &State,
-        out: &mut Outputs,
-    ) -> Result<(), String> {
-        let mut copy = state.clone();
-        let fatigue = self.fatigue.clone();
-        self.step(model, inputs, &mut copy, out, 0.0, &mut NoClock)?;
-        self.fatigue = fatigue;
-        Ok(())
-    }
-
-    /// One internal step of length `dt` (s) (0: evaluate only).
-    fn step(
-        &mut self,
-        model: &Model,
-        inputs: &Inputs,
-        state: &mut State,
-        out: &mut Outputs,
-        dt: f64,
-        clock: &mut impl StageClock,
-    ) -> Result<(), String> {
-        let base = Self::base_motion(inputs, &self.load_factor_point);
-        let cp = &self.reduced.coupling;
-        cp.expand_positions(&state.q, &mut self.q)
-            .map_err(at("coordinates"))?;
-        cp.expand_rates(&state.qd, &mut self.qd)
-            .map_err(at("coordinates"))?;
-
-        // 2. PD posture control.
-        self.pd
-            .desired_accelerations(
-                &state.q,
-                &state.qd,
-                &self.q_ref,
-                &self.zeros_red,
-                &self.zeros_red,
-                &mut self.qdd_des_red,
-            )
-            .map_err(at("control"))?;
-        cp.expand_rates(&self.qdd_des_red, &mut self.qdd)
-            .map_err(at("control"))?;
-        clock.lap(0);
-
-        // 3. Inverse dynamics; the actuators must supply what the passive bushings do not.
-        bushing_forces(
-            model,
-            &self.q,
-            &self.qd,
-            &mut self.dws,
-            &mut self.tau_passive,
-        )
-        .map_err(at("bushings"))?;
-        rnea(
-            model,
-            &self.q,
-            &self.qd,
-            &self.qdd,
-            &base,
-            None,
-            &mut self.dws,
-            &mut self.tau_id,
-        )
-        .map_err(at("inverse dynamics"))?;
-        for (t, p) in self
-            .tau_scratch
-            .iter_mut()
-            .zip(self.tau_id.iter().zip(&self.tau_passive))
-        {
-            *t = p.0 - p.1;
-        }
-        cp.reduce_forces(&self.tau_scratch, &mut self.tau_required_red)
-            .map_err(at("inverse dynamics"))?;
-        if let Some(limits) = &self.limits {
-            // The limit springs are passive too: they lower what the actuators must supply.
-            self.tau_limit_red.fill(0.0);
-            limits.add_torques(&state.q, &state.qd, &mut self.tau_limit_red);
-            for (t, l) in self.tau_required_red.iter_mut().zip(&self.tau_limit_red) {
-                *t -= l;
-            }
-        }
-        clock.lap(1);
-
-        // The fatigue compartments come from the state each step, so a run restored from a saved
-        // state follows exactly the same arithmetic as the run that saved it. The state was
-        // written by this pipeline or checked by `Simulator::set_state`.
-        let k = MuscleFatigue::N_VALUES;
-        for (f, v) in self.fatigue.iter_mut().zip(state.fatigue.chunks_exact(k)) {
-            let v: &[f64; MuscleFatigue::N_VALUES] = v.try_into().map_err(at("fatigue state"))?;
-            f.read_trusted_values(v);
-        }
-
-        // 4. Muscle kinematics and force bounds (fatigue lowers F_max, Michaud eq. 21).
-        muscle_paths(model, &self.q, &self.qd, &mut self.dws, &mut self.paths)
-            .map_err(at("muscle paths"))?;
-        clock.lap(2);
-        for (c, f) in self.capacity.iter_mut().zip(&self.fatigue) {
-            *c = f.capacity();
-        }
-        compute_bounds_in_passes(
-            &self.hill,
-            &self.paths.length,
-            &self.paths.lengthening_speed,
-            &self.capacity,
-            &mut self.bounds_scratch,
-            &mut self.bounds,
-        )
-        .map_err(at("muscle bounds"))?;
-        for &m in &self.suprahyoid {
-            let b = &mut self.bounds[m];
-            match self.suprahyoid_mode {
-                SuprahyoidMode::AsInModel => {}
-                SuprahyoidMode::NoPassiveForce => {
-                    b.f_min -= b.passive;
-                    b.f_max -= b.passive;
-                    b.passive = 0.0;
-                }
-                SuprahyoidMode::Excluded => *b = ForceBounds::default(),
-            }
-        }
-        clock.lap(3);
-
-        // 5. Load sharing over the muscle-driven coordinates; reserves carry what is unmet.
-        {
-            let p = self.sharing.problem_mut();
-            for (row, &r) in self.muscle_coords.iter().enumerate() {
-                p.tau[row] = self.tau_required_red[r];
-                // Row `row` of R is column r of the muscles' reduced moment arms (one checked
-                // strided copy rather than an indexed, bounds-checked store per muscle).
-                p.moment_arms
-                    .row_mut(row)
-                    .tr_copy_from(&self.paths.moment_arm_reduced.column(r));
-            }
-            for m in 0..self.bounds.len() {
-                p.f_min[m] = self.bounds[m].f_min;
-                p.f_max[m] = self.bounds[m].f_max;
-            }
-        }
-        // Warm-started: the fast solver recomputes its answer from the final active set, so a
-        // warm and a cold start give bit-identical forces and restored FMU states continue
-        // exactly (tests/fmi_cosim.rs, tests/load_sharing_fast_vs_clarabel.rs).
-        if let Some(metric) = &mut self.metric {
-            let factor = self
-                .reduced
-                .mass_factor_at(model, &self.q, &mut self.dws)
-                .map_err(at("kinetic metric"))?;
-            metric
-                .set_metric(factor, &self.muscle_coords)
-                .map_err(at("kinetic metric"))?;
-            let p = self.sharing.problem_mut();
-            metric.transform_rows(&mut p.moment_arms, &mut p.tau);
-        }
-        let solution = self.sharing.solve().map_err(at("load sharing"))?;
-        match &self.metric {
-            Some(metric) => metric.reserves(&solution.reserve, &mut self.reserve),
-            None => self.reserve.copy_from(&solution.reserve),
-        }
-
-        // Generalized forces applied: muscles and reserves on their coordinates, PD torques on the
-        // torso (Zhou's joint torques where no muscle spans).
-        // Rᵀ F by columns (muscles in order, as a row-by-row sum adds them); the torso rows
-        // have no moment arms and are set below.
-        self.tau_applied_red.fill(0.0);
-        let n_muscles = self.bounds.len();
-        let arms_by_column = self.paths.moment_arm_reduced.as_slice();
-        for &r in &self.muscle_coords {
-            let arms = &arms_by_column[r * n_muscles..(r + 1) * n_muscles];
-            self.tau_applied_red[r] = arms
-                .iter()
-                .zip(solution.force.as_slice())
-                .fold(0.0, |t, (arm, f)| t + arm * f);
-        }
-        let mut held = true;
-        let reserves_act = self.failure == FailureMode::ReservesHold;
-        for (row, &r) in self.muscle_coords.iter().enumerate() {
-            let reserve = self.reserve[row];
-            if reserves_act {
-                self.tau_applied_red[r] += reserve;
-            }
-            let required = self.tau_required_red[r].abs();
-            held &= reserve.abs() <= POSTURE_UNMET_FRACTION * required + POSTURE_UNMET_ALLOWANCE;
-        }
-        match &mut self.report {
-            None => out.unmet_torque.copy_from_slice(self.reserve.as_slice()),
-            Some(rep) => {
-                rep.full.fill(0.0);
-                for (row, &r) in self.muscle_coords.iter().enumerate() {
-                    rep.full[self.reduced.coupling.independent[r]] = self.reserve[row];
-                }
-                rep.coupling
-                    .reduce_forces(&rep.full, &mut rep.reduced)
-                    .map_err(at("unmet torque"))?;
-                for (u, &r) in out.unmet_torque.iter_mut().zip(&rep.rows) {
-                    *u = rep.reduced[r];
-                }
-            }
-        }
-        for &r in &self.torque_coords {
-            self.tau_applied_red[r] = self.tau_required_red[r];
-        }
-        out.posture_held = held;
-        clock.lap(4);
-
-        // 6. Activation (eq. 8) drives each muscle's fatigue compartments over the step.
-        for m in 0..self.bounds.len() {
-            let f = solution.force[m];
-            let a = self.bounds[m].activation(f);
-            out.muscle_force[m] = f;
-            out.muscle_activation[m] = a;
-            state.activation[m] = a;
-            let stepped = if dt == self.fatigue_model.step() {
-                self.fatigue[m].step_fixed(&self.fatigue_model, a)
-            } else if dt > 0.0 {
-                self.fatigue[m].step(self.fatigue_model.model(), a, dt)
-            } else {
-                Ok(())
-            };
-            stepped.map_err(|x| format!("fatigue of {}: {x}", model.muscles[m].name))?;
-            out.muscle_active[m] = self.fatigue[m].active();
-            out.muscle_fatigued[m] = self.fatigue[m].fatigued();
-        }
-        clock.lap(5);
-
-        // 7. Forward dynamics with the applied forces. The inverse dynamics of stage 3 already
-        // holds the velocity, base-motion and bushing terms: the accelerations are the PD ones
-        // plus M_r⁻¹ times what the actuators supply beyond the requirement (the load-sharing
-        // residual; the same as a full forward dynamics). The fast solver's reserves are
-        // r = τ − R·F, so that residual is round-off and M_r⁻¹ of it is below the round-off of
-        // q̈ itself: the mass matrix is factored only when the actuators miss the requirement
-        // by more (Clarabel's reserves meet the equality only to its tolerance).
-        let mut scale: f64 = 1.0;
-        let mut missed: f64 = 0.0;
-        for (res, (a, r)) in self
-            .residual_red
-            .iter_mut()
-            .zip(self.tau_applied_red.iter().zip(&self.tau_required_red))
-        {
-            *res = a - r;
-            scale = scale.max(r.abs());
-            missed = missed.max(res.abs());
-        }
-        let qdd_full = if missed <= self.round_off_residual * scale {
-            self.qdd_red.copy_from_slice(&self.qdd_des_red);
-            &self.qdd
-        } else {
-            self.reduced
-                .forward_dynamics_from_inverse(
-                    model,
-                    &self.q,
-                    &self.qdd_des_red,
-                    &self.residual_red,
-                    &mut self.dws,
-                    &mut self.qdd_red,
-                )
-                .map_err(at("forward dynamics"))?;
-            &self.reduced.qdd_full
-        };
-        clock.lap(6);
-
-        // 8. Joint reactions with every force element applied to the bodies, as OpenSim's
-        // JointReaction: muscle point forces and bushing wrenches.
-        self.wrench.copy_from_slice(&self.dws.bushing_wrench);
-        self.paths
-            .add_muscle_wrenches(solution.force.as_slice(), &mut self.wrench)
-            .map_err(at("joint reactions"))?;
-        joint_reactions(
-            model,
-            &self.q,
-            &self.qd,
-            qdd_full,
-            &base,
-            Some(&self.wrench),
-            &mut self.dws,
-            &mut self.tau_scratch,
-            &mut self.reactions,
-        )
-        .map_err(at("joint reactions"))?;
-        // The net intersegmental loads: the same motion with no force element applied (after
-        // the reactions, so that those keep reusing stage 3's wrench-free joint forces).
-        joint_reactions(
-            model,
-            &self.q,
-            &self.qd,
-            qdd_full,
-            &base,
-            None,
-            &mut self.dws,
-            &mut self.tau_scratch,
-            &mut self.net_reactions,
-        )
-        .map_err(at("net intersegmental loads"))?;
-        for (k, &j) in self.level_joints.iter().enumerate() {
-            out.level_reaction_force[k] = self.reactions[j].force_in_parent;
-            out.level_reaction_moment[k] = self.reactions[j].moment_in_parent;
-            out.level_net_force[k] = self.net_reactions[j].force_in_parent;
-            out.level_net_moment[k] = self.net_reactions[j].moment_in_parent;
-        }
-        let head = &self.dws.x_ground_body[self.skull].rotation;
-        out.head_orientation = zxy_angles(head);
-        out.head_orientation_error =
-            (out.head_orientation - self.head_target_angles).map(wrap_angle);
-        out.posture_error = rotation_angle(&(self.head_target.transpose() * head));
-        if self.failure == FailureMode::HeadMoves {
-            out.posture_held &= out.posture_error <= POSTURE_ERROR_ALLOWANCE;
-        }
-        clock.lap(7);
-
-        // Semi-implicit Euler: rates first, then positions with the new rates.
-        if dt > 0.0 {
-            semi_implicit_euler(&mut state.q, &mut state.qd, &self.qdd_red, dt)
-                .map_err(at("integration"))?;
-            let k = MuscleFatigue::N_VALUES;
-            for (m, f) in self.fatigue.iter().enumerate() {
-                f.write_values(&mut state.fatigue[m * k..(m + 1) * k])
-                    .map_err(at("fatigue"))?;
-            }
-            if state.q.iter().chain(&state.qd).any(|v| !v.is_finite()) {
-                return Err("the state became non-finite".into());
-            }
-        }
-        clock.lap(8);
-        Ok(())
-    }
-}
-
 // ---- Output refresh for the FMI layer (its outputs after initialisation) ----
 
 impl Simulator {
@@ -1431,9 +772,9 @@ impl Simulator {
     pub fn refresh_outputs(&mut self) -> Result<(), SimError> {
         self.pipe
             .evaluate(&self.model, &self.inputs, &self.state, &mut self.outputs)
-            .map_err(|reason| SimError::StepFailed {
+            .map_err(|e| SimError::StepFailed {
                 time: self.state.time,
-                reason,
+                reason: e.to_string(),
             })
     }
 }
@@ -1528,7 +869,7 @@ mod forward_dynamics_tests {
             inputs.posture = target;
             let mut fast = Simulator::new(neck_model(), params, 0.0).unwrap();
             let mut full = Simulator::new(neck_model(), params, 0.0).unwrap();
-            full.pipe.round_off_residual = -1.0;
+            full.pipe.motion.round_off_residual = -1.0;
             // Start from the other posture, so the neck moves.
             let mut start = inputs;
             start.posture = if target == check_6 {

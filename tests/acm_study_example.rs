@@ -22,7 +22,12 @@ fn example() -> PathBuf {
 fn acm_study(out: &Path, extra: &[&str]) -> Output {
     let fmu = fmi_support::fmu_path();
     Command::new(example())
-        .args(["--fmu", fmu.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .args([
+            "--fmu",
+            fmu.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .args(["--duration", "0.5", "--step", "0.01"])
         .args(extra)
         .output()
@@ -46,22 +51,39 @@ fn parallel_postures_write_what_sequential_ones_do_and_options_select_rows_and_c
     let (seq, par) = (dir.path().join("seq"), dir.path().join("par"));
     for (out, jobs) in [(&seq, "1"), (&par, "2")] {
         let run = acm_study(out, &["--jobs", jobs]);
-        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
         let said = String::from_utf8_lossy(&run.stdout);
-        assert!(said.contains("look-ahead:") && said.contains("check-6:"), "{said}");
+        assert!(
+            said.contains("look-ahead:") && said.contains("check-6:"),
+            "{said}"
+        );
     }
     for posture in ["look-ahead", "check-6"] {
         let a = std::fs::read(seq.join(posture).join("outputs.csv")).unwrap();
         let b = std::fs::read(par.join(posture).join("outputs.csv")).unwrap();
-        assert!(a == b, "{posture}: --jobs 2 wrote another CSV than --jobs 1");
+        assert!(
+            a == b,
+            "{posture}: --jobs 2 wrote another CSV than --jobs 1"
+        );
         assert!(par.join(posture).join("compression.png").is_file());
     }
     let (header, rows) = csv(&seq.join("check-6").join("outputs.csv"));
     assert_eq!(rows.len(), 51, "0 to 0.5 s every 10 ms");
     assert_eq!(&header[..2], ["time_s", "gz_g"]);
     assert_eq!(header.last().unwrap(), "posture_held");
-    assert!(header.iter().any(|h| h == "load_factor.z"), "inputs are logged");
-    assert!(header.len() > 400, "every Real output: {} columns", header.len());
+    assert!(
+        header.iter().any(|h| h == "load_factor.z"),
+        "inputs are logged"
+    );
+    assert!(
+        header.len() > 400,
+        "every Real output: {} columns",
+        header.len()
+    );
 
     let thin = dir.path().join("thin");
     let run = acm_study(
@@ -75,13 +97,24 @@ fn parallel_postures_write_what_sequential_ones_do_and_options_select_rows_and_c
             "level.C7_T1.reaction.*,muscle.*.fatigued,posture_held",
         ],
     );
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    assert!(!thin.join("look-ahead").exists(), "only the posture asked for");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(
+        !thin.join("look-ahead").exists(),
+        "only the posture asked for"
+    );
     let (h, r) = csv(&thin.join("check-6").join("outputs.csv"));
     assert_eq!(r.len(), 11, "0 to 0.5 s every 50 ms");
     let fatigued = h.iter().filter(|n| n.ends_with(".fatigued")).count();
     assert_eq!(fatigued, 72, "one column per muscle: {h:?}");
-    assert_eq!(h.len(), 2 + 6 + 72 + 1, "time, gz, 3+3 reaction, 72 MF, held: {h:?}");
+    assert_eq!(
+        h.len(),
+        2 + 6 + 72 + 1,
+        "time, gz, 3+3 reaction, 72 MF, held: {h:?}"
+    );
     // The thinned rows are the full run's rows at 0, 50, 100 ms, … for the same columns.
     for (k, row) in r.iter().enumerate() {
         let full = &rows[5 * k];
@@ -96,8 +129,14 @@ fn parallel_postures_write_what_sequential_ones_do_and_options_select_rows_and_c
 fn bad_options_exit_non_zero_and_name_the_option() {
     let dir = tempfile::tempdir().unwrap();
     for (args, says) in [
-        (&["--variables", "nonsense.*"][..], "`nonsense.*` matches no variable"),
-        (&["--output-interval", "0.015"][..], "--output-interval = 0.015 s"),
+        (
+            &["--variables", "nonsense.*"][..],
+            "`nonsense.*` matches no variable",
+        ),
+        (
+            &["--output-interval", "0.015"][..],
+            "--output-interval = 0.015 s",
+        ),
         (&["--postures", "check-3"][..], "`check-3` is not one of"),
         (&["--jobs", "3"][..], "--jobs = 3 is outside 1..=2"),
     ] {

@@ -24,6 +24,7 @@ pub mod joint;
 pub mod kinematics;
 pub mod reactions;
 mod reduced_crba;
+pub mod required;
 pub mod rnea;
 pub mod workspace;
 
@@ -39,6 +40,7 @@ pub use generalized::generalized_forces;
 pub use integrate::semi_implicit_euler;
 pub use kinematics::{forward_kinematics, forward_kinematics_positions};
 pub use reactions::{JointReaction, SpinalLoad, joint_reactions};
+pub use required::{RequiredForces, required_forces};
 pub use rnea::rnea;
 pub use workspace::DynamicsWorkspace;
 

@@ -1,0 +1,844 @@
+//! The step pipeline (docs/architecture.md, "The pipeline of one internal step"): what the
+//! simulator builds from the model, grouped by the stage that owns it, and [`Pipeline::step`],
+//! which runs the stages in order. Each stage is a method of the part it owns and takes what it
+//! reads from the others as arguments, so what flows between stages is visible in `step`.
+
+use nalgebra::Vector3;
+
+use super::step_error::{Stage, StepError, dynamics, path};
+use super::{
+    CERVICAL_JOINTS, CERVICAL_LEVELS, FailureMode, Inputs, Outputs, POSTURE_ERROR_ALLOWANCE,
+    Parameters, SimError, State, SuprahyoidMode, rotation_angle, wrap_angle, zxy_angles,
+};
+use crate::control::PdController;
+use crate::dynamics::kinematics::ensure_positions;
+use crate::dynamics::{
+    BaseMotion, CoordinateLimits, Coupling, CouplingMode, DynamicsWorkspace, JointReaction,
+    ReducedDynamics, RequiredForces, joint_reactions, required_forces, semi_implicit_euler,
+    stable_frequency,
+};
+use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
+use crate::load_sharing::{CoordinateSharing, LoadSharing, Settings as LoadSharingSettings};
+use crate::model::Model;
+use crate::model::pilot::{self, PosturePreset};
+use crate::muscle::hill::{
+    BoundsScratch, ForceBounds, HillMuscle, compute_bounds_in_passes, hill_muscles,
+};
+use crate::muscle::path::{PathWorkspace, muscle_paths};
+use crate::spatial::SpatialForce;
+
+/// Largest torque-balance residual of the load sharing, relative to the largest required
+/// generalized force (at least 1 N·m), that counts as round-off (≈ 450 ε: a sum of 72 products
+/// and a subtraction), so forward dynamics returns the PD accelerations unchanged.
+const ROUND_OFF_RESIDUAL: f64 = 1e-13;
+
+/// Marks the end of each stage of a step; the untimed path compiles to nothing.
+pub(super) trait StageClock {
+    fn lap(&mut self, stage: usize);
+}
+
+/// The clock of untimed steps.
+pub(super) struct NoClock;
+
+impl StageClock for NoClock {
+    #[inline(always)]
+    fn lap(&mut self, _stage: usize) {}
+}
+
+/// Everything derived from the model, sized once; the stages of the step run on it.
+#[derive(Debug)]
+pub(super) struct Pipeline {
+    pub(super) body: Body,
+    pub(super) control: Control,
+    pub(super) required: Required,
+    pub(super) muscles: Muscles,
+    pub(super) sharing: CoordinateSharing,
+    /// With all rotations independent: how the reserves are reported per coupled coordinate.
+    report: Option<CoupledReport>,
+    pub(super) fatigue: Fatigue,
+    pub(super) motion: Motion,
+    loads: Loads,
+    /// What happens to the torque the muscles cannot supply.
+    failure: FailureMode,
+    /// Where the load factor input is measured (aircraft body axes, m).
+    load_factor_point: Vector3<f64>,
+}
+
+impl Pipeline {
+    /// One internal step of length `dt` (s) (0: evaluate only).
+    pub(super) fn step(
+        &mut self,
+        model: &Model,
+        inputs: &Inputs,
+        state: &mut State,
+        out: &mut Outputs,
+        dt: f64,
+        clock: &mut impl StageClock,
+    ) -> Result<(), StepError> {
+        let base = base_motion(inputs, &self.load_factor_point);
+        let body = &mut self.body;
+        body.expand(state)?;
+        self.control.accelerations(state, body)?;
+        clock.lap(0);
+        self.required.forces(model, &base, state, body)?;
+        clock.lap(1);
+        self.fatigue.read(state)?;
+        self.muscles.paths(model, body)?;
+        clock.lap(2);
+        self.muscles.bounds(&self.fatigue.muscles)?;
+        clock.lap(3);
+        let mass_factor = match self.sharing.needs_mass_factor() {
+            true => Some(
+                body.reduced
+                    .mass_factor_at(model, &body.q, &mut body.dws)
+                    .map_err(dynamics(Stage::LoadSharing))?,
+            ),
+            false => None,
+        };
+        out.posture_held = self.sharing.solve(
+            &self.required.tau_red,
+            &self.muscles.paths.moment_arm_reduced,
+            &self.muscles.bounds,
+            mass_factor,
+        )?;
+        report_unmet(
+            &self.sharing,
+            self.report.as_mut(),
+            &body.reduced.coupling.independent,
+            &mut out.unmet_torque,
+        )?;
+        clock.lap(4);
+        let forces = self.sharing.forces().as_slice();
+        self.fatigue
+            .advance(model, &self.muscles.bounds, forces, dt, state, out)?;
+        clock.lap(5);
+        let full_forward = self.motion.accelerations(
+            model,
+            body,
+            &self.control.qdd_des_red,
+            self.sharing.applied(),
+            &self.required.tau_red,
+        )?;
+        clock.lap(6);
+        self.loads.compute(
+            model,
+            body,
+            full_forward,
+            &base,
+            &self.muscles.paths,
+            forces,
+            out,
+        )?;
+        self.control.head_outputs(&body.dws, self.failure, out);
+        clock.lap(7);
+        if dt > 0.0 {
+            self.motion.integrate(state, dt)?;
+            self.fatigue.write(state)?;
+            if state.q.iter().chain(&state.qd).any(|v| !v.is_finite()) {
+                return Err(StepError::NonFinite);
+            }
+        }
+        clock.lap(8);
+        Ok(())
+    }
+
+    /// The stages at the current state with zero step length: fills the outputs (used at start
+    /// and after a state is restored) and leaves the state and the fatigue as they were.
+    pub(super) fn evaluate(
+        &mut self,
+        model: &Model,
+        inputs: &Inputs,
+        state: &State,
+        out: &mut Outputs,
+    ) -> Result<(), StepError> {
+        let mut copy = state.clone();
+        let fatigue = self.fatigue.muscles.clone();
+        self.step(model, inputs, &mut copy, out, 0.0, &mut NoClock)?;
+        self.fatigue.muscles = fatigue;
+        Ok(())
+    }
+
+    /// Builds the pipeline of `model` (the assembled pilot) under `params`; also returns the
+    /// names of the coordinates the `unmet_torque` outputs report.
+    pub(super) fn new(
+        model: &Model,
+        params: &Parameters,
+    ) -> Result<(Pipeline, Vec<String>), SimError> {
+        let dws = DynamicsWorkspace::new(model).map_err(|e| model_err("dynamics", e))?;
+        let reduced = ReducedDynamics::new(model, params.coupling)
+            .map_err(|e| model_err("coordinates", e))?;
+        let nr = reduced.coupling.n_reduced();
+        let paths = PathWorkspace::new(model, &dws, Some(&reduced.coupling))
+            .map_err(|e| model_err("muscle paths", e))?;
+        let hill = hill_muscles(&model.muscles).map_err(|e| model_err("muscles", e))?;
+        let n_muscles = model.muscles.len();
+
+        let (muscle_coords, torque_coords) = muscle_driven(&reduced.coupling, &paths, n_muscles);
+        let coupled = match params.coupling {
+            CouplingMode::Coupled => None,
+            CouplingMode::AllIndependent => Some(
+                Coupling::new(model, CouplingMode::Coupled)
+                    .map_err(|e| model_err("coordinates", e))?,
+            ),
+        };
+        let (report_coupling, report_rows) = match &coupled {
+            None => (&reduced.coupling, muscle_coords.clone()),
+            Some(c) => (c, muscle_driven(c, &paths, n_muscles).0),
+        };
+        let controlled: Vec<String> = report_rows
+            .iter()
+            .map(|&r| {
+                model.coordinates[report_coupling.independent[r]]
+                    .name
+                    .clone()
+            })
+            .collect();
+        let report = coupled.map(|coupling| CoupledReport {
+            reduced: vec![0.0; coupling.independent.len()],
+            full: vec![0.0; model.coordinates.len()],
+            rows: report_rows,
+            coupling,
+        });
+
+        let f0: Vec<f64> = model
+            .muscles
+            .iter()
+            .map(|m| m.max_isometric_force)
+            .collect();
+        let settings = LoadSharingSettings {
+            criterion: params.criterion,
+            ..LoadSharingSettings::default()
+        };
+        let mut sharing = LoadSharing::new(muscle_coords.len(), &f0, settings)
+            .map_err(|e| model_err("load sharing", e))?;
+        // The same rate for every muscle (the fatigue-weighted criterion's weights), set once.
+        sharing
+            .problem_mut()
+            .fatigue_rate
+            .fill(params.fatigue.fatigue_rate);
+        let fatigue_model = FatigueModel::from_settings(&params.fatigue)
+            .and_then(|m| FixedStepFatigue::new(m, params.internal_step))
+            .map_err(|e| model_err("fatigue", e))?;
+        let fatigue = vec![MuscleFatigue::rested(fatigue_model.model()); n_muscles];
+
+        let joint = |name: &str| {
+            model
+                .joints
+                .iter()
+                .position(|j| j.name == name)
+                .ok_or_else(|| SimError::Model(format!("the model has no joint \"{name}\"")))
+        };
+        let mut level_joints = [0; 8];
+        for (k, name) in CERVICAL_JOINTS.iter().enumerate() {
+            level_joints[k] = joint(name)?;
+        }
+        let skull = model
+            .body_index(pilot::SKULL_BODY)
+            .ok_or_else(|| SimError::Model("the model has no body \"skull\"".into()))?;
+
+        let n = model.coordinates.len();
+        let nj = model.joints.len();
+        let nb = model.bodies.len();
+        let mut pipe = Pipeline {
+            body: Body {
+                dws,
+                reduced,
+                q: vec![0.0; n],
+                qd: vec![0.0; n],
+                qdd: vec![0.0; n],
+            },
+            control: Control {
+                pd: PdController::new(params.kp, params.kd),
+                q_ref: vec![0.0; nr],
+                zeros_red: vec![0.0; nr],
+                qdd_des_red: vec![0.0; nr],
+                skull,
+                head_target: nalgebra::Matrix3::identity(),
+                head_target_angles: Vector3::zeros(),
+            },
+            required: Required {
+                tau_id: vec![0.0; n],
+                tau_passive: vec![0.0; n],
+                tau_full: vec![0.0; n],
+                limits: None,
+                tau_limit_red: vec![0.0; nr],
+                tau_red: vec![0.0; nr],
+            },
+            muscles: Muscles {
+                paths,
+                hill,
+                bounds: vec![ForceBounds::default(); n_muscles],
+                capacity: vec![1.0; n_muscles],
+                scratch: BoundsScratch::default(),
+                suprahyoid: match params.suprahyoid {
+                    SuprahyoidMode::AsInModel => Vec::new(),
+                    _ => (0..n_muscles)
+                        .filter(|&m| pilot::is_suprahyoid(&model.muscles[m].name))
+                        .collect(),
+                },
+                suprahyoid_mode: params.suprahyoid,
+            },
+            sharing: CoordinateSharing::new(
+                sharing,
+                muscle_coords,
+                torque_coords,
+                nr,
+                params.failure == FailureMode::ReservesHold,
+            ),
+            report,
+            fatigue: Fatigue {
+                model: fatigue_model,
+                muscles: fatigue,
+            },
+            motion: Motion {
+                round_off_residual: ROUND_OFF_RESIDUAL,
+                residual_red: vec![0.0; nr],
+                qdd_red: vec![0.0; nr],
+            },
+            loads: Loads {
+                wrench: vec![SpatialForce::zero(); nb],
+                tau_full: vec![0.0; n],
+                reactions: vec![JointReaction::default(); nj],
+                net_reactions: vec![JointReaction::default(); nj],
+                level_joints,
+            },
+            failure: params.failure,
+            load_factor_point: params.load_factor_point,
+        };
+        pipe.set_targets(model, params, &Inputs::default())?;
+        if params.failure == FailureMode::HeadMoves {
+            pipe.required.limits = Some(pipe.joint_limits(model, params.internal_step)?);
+        }
+        Ok((pipe, controlled))
+    }
+
+    /// Sets the posture target from the preset or, for a custom posture, from `inputs`.
+    pub(super) fn set_targets(
+        &mut self,
+        model: &Model,
+        params: &Parameters,
+        inputs: &Inputs,
+    ) -> Result<(), SimError> {
+        let target = match params.posture {
+            PosturePreset::Custom => inputs.posture,
+            preset => pilot::posture_targets(preset),
+        };
+        let q_full = pilot::coordinate_targets(model, &target)?;
+        let body = &mut self.body;
+        let c = &mut self.control;
+        let cp = &body.reduced.coupling;
+        cp.reduced_from_full(&q_full, &mut c.q_ref)
+            .map_err(|e| model_err("posture targets", e))?;
+        // The head orientation the target means (the couplers' own map of q_ref, which is
+        // what the PD controller tracks).
+        cp.expand_positions(&c.q_ref, &mut body.q)
+            .map_err(|e| model_err("posture targets", e))?;
+        ensure_positions(&mut body.dws, &body.q);
+        c.head_target = body.dws.x_ground_body[c.skull].rotation;
+        c.head_target_angles = zxy_angles(&c.head_target);
+        Ok(())
+    }
+
+    /// Joint-limit springs on every reduced coordinate, each with its range and its effective
+    /// inertia at the posture target (see [`crate::dynamics::coordinate_limit`]).
+    fn joint_limits(&mut self, model: &Model, h: f64) -> Result<CoordinateLimits, SimError> {
+        let body = &mut self.body;
+        let cp = &body.reduced.coupling;
+        cp.expand_positions(&self.control.q_ref, &mut body.q)
+            .map_err(|e| model_err("joint limits", e))?;
+        let ranges: Vec<[f64; 2]> = cp
+            .independent
+            .iter()
+            .map(|&i| model.coordinates[i].range)
+            .collect();
+        body.reduced
+            .mass_matrix(model, &body.q, &mut body.dws)
+            .map_err(|e| model_err("joint limits", e))?;
+        let inverse = body
+            .reduced
+            .mass_reduced
+            .clone()
+            .try_inverse()
+            .ok_or_else(|| SimError::Model("joint limits: the mass matrix is singular".into()))?;
+        let inertia: Vec<f64> = (0..ranges.len()).map(|r| 1.0 / inverse[(r, r)]).collect();
+        let omega = stable_frequency(ranges.len(), h);
+        CoordinateLimits::new(&ranges, &inertia, omega, h).map_err(|e| model_err("joint limits", e))
+    }
+}
+
+fn model_err(stage: &str, e: impl std::fmt::Display) -> SimError {
+    SimError::Model(format!("{stage}: {e}"))
+}
+
+/// The seat's motion from the inputs, the load factor moved from where it is measured
+/// (`r`, aircraft body axes, m) to the seat: f_seat = f_r − ω̇ × r − ω × (ω × r).
+fn base_motion(inputs: &Inputs, r: &Vector3<f64>) -> BaseMotion {
+    let (w, dw) = (&inputs.angular_velocity, &inputs.angular_acceleration);
+    let transfer = dw.cross(r) + w.cross(&w.cross(r));
+    BaseMotion {
+        angular_velocity: super::aircraft_to_model(w),
+        angular_acceleration: super::aircraft_to_model(dw),
+        specific_force: super::aircraft_to_model(
+            &(inputs.load_factor * super::STANDARD_GRAVITY - transfer),
+        ),
+    }
+}
+
+/// The multibody state of the step in full coordinates and the workspaces of the dynamics
+/// algorithms; every stage that needs the body borrows it in turn.
+#[derive(Debug)]
+pub(super) struct Body {
+    pub(super) dws: DynamicsWorkspace,
+    pub(super) reduced: ReducedDynamics,
+    /// Positions (rad or m), full coordinates.
+    pub(super) q: Vec<f64>,
+    /// Rates (rad/s or m/s), full coordinates.
+    pub(super) qd: Vec<f64>,
+    /// Desired accelerations (rad/s² or m/s²), full coordinates.
+    pub(super) qdd: Vec<f64>,
+}
+
+impl Body {
+    /// Stage 1: the full coordinates and rates of the reduced `state`.
+    fn expand(&mut self, state: &State) -> Result<(), StepError> {
+        let cp = &self.reduced.coupling;
+        cp.expand_positions(&state.q, &mut self.q)
+            .map_err(dynamics(Stage::Coordinates))?;
+        cp.expand_rates(&state.qd, &mut self.qd)
+            .map_err(dynamics(Stage::Coordinates))
+    }
+}
+
+/// Stage 2: PD posture control towards the target, and the head's orientation against it.
+#[derive(Debug)]
+pub(super) struct Control {
+    pd: PdController,
+    /// Posture target per reduced coordinate (rad).
+    pub(super) q_ref: Vec<f64>,
+    zeros_red: Vec<f64>,
+    /// Desired accelerations, reduced coordinates (rad/s²).
+    pub(super) qdd_des_red: Vec<f64>,
+    /// The skull's body index.
+    skull: usize,
+    /// Skull orientation in the seat frame at the posture target.
+    head_target: nalgebra::Matrix3<f64>,
+    /// Its pitch, roll and yaw (rad), as [`zxy_angles`].
+    head_target_angles: Vector3<f64>,
+}
+
+impl Control {
+    /// The desired accelerations at `state`, reduced and (into `body.qdd`) full.
+    fn accelerations(&mut self, state: &State, body: &mut Body) -> Result<(), StepError> {
+        self.pd.desired_accelerations(
+            &state.q,
+            &state.qd,
+            &self.q_ref,
+            &self.zeros_red,
+            &self.zeros_red,
+            &mut self.qdd_des_red,
+        )?;
+        body.reduced
+            .coupling
+            .expand_rates(&self.qdd_des_red, &mut body.qdd)
+            .map_err(dynamics(Stage::Control))
+    }
+
+    /// The head's orientation outputs from the body's kinematics (`dws`, updated by the joint
+    /// reactions); with [`FailureMode::HeadMoves`] a head further than
+    /// [`POSTURE_ERROR_ALLOWANCE`] from its target also loses the posture.
+    fn head_outputs(&self, dws: &DynamicsWorkspace, failure: FailureMode, out: &mut Outputs) {
+        let head = &dws.x_ground_body[self.skull].rotation;
+        out.head_orientation = zxy_angles(head);
+        out.head_orientation_error =
+            (out.head_orientation - self.head_target_angles).map(wrap_angle);
+        out.posture_error = rotation_angle(&(self.head_target.transpose() * head));
+        if failure == FailureMode::HeadMoves {
+            out.posture_held &= out.posture_error <= POSTURE_ERROR_ALLOWANCE;
+        }
+    }
+}
+
+/// Stage 3: the generalized forces the actuators must supply, inverse dynamics less the passive
+/// forces (bushings, and the joint-limit springs when the head may move).
+#[derive(Debug)]
+pub(super) struct Required {
+    tau_id: Vec<f64>,
+    tau_passive: Vec<f64>,
+    tau_full: Vec<f64>,
+    /// Joint-limit springs on the reduced coordinates ([`FailureMode::HeadMoves`] only: with
+    /// the reserves the posture never leaves its target, which is inside the ranges).
+    limits: Option<CoordinateLimits>,
+    /// Their generalized forces this step, reduced coordinates (N·m).
+    tau_limit_red: Vec<f64>,
+    /// The required generalized forces, reduced coordinates (N·m).
+    pub(super) tau_red: Vec<f64>,
+}
+
+impl Required {
+    /// τ_required at the body's q, q̇ and desired q̈ under `base`.
+    fn forces(
+        &mut self,
+        model: &Model,
+        base: &BaseMotion,
+        state: &State,
+        body: &mut Body,
+    ) -> Result<(), StepError> {
+        required_forces(
+            model,
+            &body.reduced.coupling,
+            &body.q,
+            &body.qd,
+            &body.qdd,
+            base,
+            &mut body.dws,
+            RequiredForces {
+                inverse_dynamics: &mut self.tau_id,
+                passive: &mut self.tau_passive,
+                full: &mut self.tau_full,
+                reduced: &mut self.tau_red,
+            },
+        )
+        .map_err(dynamics(Stage::InverseDynamics))?;
+        if let Some(limits) = &self.limits {
+            // The limit springs are passive too: they lower what the actuators must supply.
+            self.tau_limit_red.fill(0.0);
+            limits.add_torques(&state.q, &state.qd, &mut self.tau_limit_red);
+            for (t, l) in self.tau_red.iter_mut().zip(&self.tau_limit_red) {
+                *t -= l;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Stage 4: muscle paths and force bounds (fatigue lowers F_max, Michaud eq. 21).
+#[derive(Debug)]
+pub(super) struct Muscles {
+    pub(super) paths: PathWorkspace,
+    hill: Vec<HillMuscle>,
+    pub(super) bounds: Vec<ForceBounds>,
+    /// Fatigue capacity of each muscle this step (1).
+    capacity: Vec<f64>,
+    scratch: BoundsScratch,
+    /// The suprahyoid muscles that [`Parameters::suprahyoid`] changes (none when as in the model).
+    suprahyoid: Vec<usize>,
+    suprahyoid_mode: SuprahyoidMode,
+}
+
+impl Muscles {
+    /// Lengths, lengthening speeds and moment arms at the body's q and q̇.
+    fn paths(&mut self, model: &Model, body: &mut Body) -> Result<(), StepError> {
+        muscle_paths(model, &body.q, &body.qd, &mut body.dws, &mut self.paths)
+            .map_err(path(Stage::MusclePaths))
+    }
+
+    /// Force bounds from the paths and each muscle's fatigue capacity.
+    fn bounds(&mut self, fatigue: &[MuscleFatigue]) -> Result<(), StepError> {
+        for (c, f) in self.capacity.iter_mut().zip(fatigue) {
+            *c = f.capacity();
+        }
+        compute_bounds_in_passes(
+            &self.hill,
+            &self.paths.length,
+            &self.paths.lengthening_speed,
+            &self.capacity,
+            &mut self.scratch,
+            &mut self.bounds,
+        )?;
+        for &m in &self.suprahyoid {
+            let b = &mut self.bounds[m];
+            match self.suprahyoid_mode {
+                SuprahyoidMode::AsInModel => {}
+                SuprahyoidMode::NoPassiveForce => {
+                    b.f_min -= b.passive;
+                    b.f_max -= b.passive;
+                    b.passive = 0.0;
+                }
+                SuprahyoidMode::Excluded => *b = ForceBounds::default(),
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Maps reserves on independent rotations onto the model's coupled coordinates (τ_c = Cᵀ·τ).
+#[derive(Debug)]
+struct CoupledReport {
+    coupling: Coupling,
+    /// Coupled-reduced index of each `unmet_torque` output.
+    rows: Vec<usize>,
+    /// Reserves as full generalized forces (N·m).
+    full: Vec<f64>,
+    /// Their coupled-reduced forces (N·m).
+    reduced: Vec<f64>,
+}
+
+/// Stage 5's report: the reserves as `unmet` torques, per row, or per coupled coordinate when
+/// the rotations are independent (`independent`: the full index of each reduced coordinate).
+fn report_unmet(
+    sharing: &CoordinateSharing,
+    report: Option<&mut CoupledReport>,
+    independent: &[usize],
+    unmet: &mut [f64],
+) -> Result<(), StepError> {
+    let reserve = sharing.reserve();
+    match report {
+        None => unmet.copy_from_slice(reserve.as_slice()),
+        Some(rep) => {
+            rep.full.fill(0.0);
+            for (row, &r) in sharing.rows().iter().enumerate() {
+                rep.full[independent[r]] = reserve[row];
+            }
+            rep.coupling
+                .reduce_forces(&rep.full, &mut rep.reduced)
+                .map_err(dynamics(Stage::UnmetTorque))?;
+            for (u, &r) in unmet.iter_mut().zip(&rep.rows) {
+                *u = rep.reduced[r];
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Stage 6: activation (eq. 8) drives each muscle's fatigue compartments over the step.
+#[derive(Debug)]
+pub(super) struct Fatigue {
+    /// The fatigue model, with its propagators over the internal step.
+    model: FixedStepFatigue,
+    /// Each muscle's compartments during the step; the state holds them between steps.
+    pub(super) muscles: Vec<MuscleFatigue>,
+}
+
+impl Fatigue {
+    /// Reads the compartments from the state. They come from the state each step, so a run
+    /// restored from a saved state follows exactly the same arithmetic as the run that saved
+    /// it; the state was written by this pipeline or checked by `Simulator::set_state`.
+    fn read(&mut self, state: &State) -> Result<(), StepError> {
+        const K: usize = MuscleFatigue::N_VALUES;
+        for (f, v) in self.muscles.iter_mut().zip(state.fatigue.chunks_exact(K)) {
+            let v: &[f64; K] = v.try_into().map_err(|_| StepError::Fatigue {
+                muscle: String::new(),
+                source: crate::fatigue::FatigueError::WrongLength {
+                    expected: K,
+                    got: v.len(),
+                },
+            })?;
+            f.read_trusted_values(v);
+        }
+        Ok(())
+    }
+
+    /// Muscle forces and activations at the `bounds` into `out` and `state`, and the
+    /// compartments advanced by `dt` (s) under those activations (0: not advanced).
+    fn advance(
+        &mut self,
+        model: &Model,
+        bounds: &[ForceBounds],
+        forces: &[f64],
+        dt: f64,
+        state: &mut State,
+        out: &mut Outputs,
+    ) -> Result<(), StepError> {
+        for (m, (b, &f)) in bounds.iter().zip(forces).enumerate() {
+            let a = b.activation(f);
+            out.muscle_force[m] = f;
+            out.muscle_activation[m] = a;
+            state.activation[m] = a;
+            let muscle = &mut self.muscles[m];
+            let stepped = if dt == self.model.step() {
+                muscle.step_fixed(&self.model, a)
+            } else if dt > 0.0 {
+                muscle.step(self.model.model(), a, dt)
+            } else {
+                Ok(())
+            };
+            stepped.map_err(|source| StepError::Fatigue {
+                muscle: model.muscles[m].name.clone(),
+                source,
+            })?;
+            out.muscle_active[m] = muscle.active();
+            out.muscle_fatigued[m] = muscle.fatigued();
+        }
+        Ok(())
+    }
+
+    /// Writes the compartments into the state.
+    pub(super) fn write(&self, state: &mut State) -> Result<(), StepError> {
+        const K: usize = MuscleFatigue::N_VALUES;
+        for (f, v) in self.muscles.iter().zip(state.fatigue.chunks_exact_mut(K)) {
+            f.write_values(v).map_err(|source| StepError::Fatigue {
+                muscle: String::new(),
+                source,
+            })?;
+        }
+        Ok(())
+    }
+}
+
+/// Stage 7 and the integration: forward dynamics with the applied forces, then semi-implicit
+/// Euler.
+#[derive(Debug)]
+pub(super) struct Motion {
+    /// [`ROUND_OFF_RESIDUAL`]; tests set it negative to force the full forward dynamics.
+    pub(super) round_off_residual: f64,
+    residual_red: Vec<f64>,
+    /// Accelerations, reduced coordinates (rad/s²).
+    qdd_red: Vec<f64>,
+}
+
+impl Motion {
+    /// The accelerations under the `applied` generalized forces (reduced, N·m), given the
+    /// `required` ones and the PD accelerations `qdd_des_red` they were computed for. Returns
+    /// whether the full forward dynamics ran (its full-coordinate accelerations are then in
+    /// `body.reduced.qdd_full`, else the PD ones in `body.qdd` stand).
+    ///
+    /// The inverse dynamics of stage 3 already holds the velocity, base-motion and bushing
+    /// terms: the accelerations are the PD ones plus M_r⁻¹ times what the actuators supply
+    /// beyond the requirement (the load-sharing residual; the same as a full forward dynamics).
+    /// The fast solver's reserves are r = τ − R·F, so that residual is round-off and M_r⁻¹ of it
+    /// is below the round-off of q̈ itself: the mass matrix is factored only when the actuators
+    /// miss the requirement by more (Clarabel's reserves meet the equality only to its
+    /// tolerance).
+    fn accelerations(
+        &mut self,
+        model: &Model,
+        body: &mut Body,
+        qdd_des_red: &[f64],
+        applied: &[f64],
+        required: &[f64],
+    ) -> Result<bool, StepError> {
+        let mut scale: f64 = 1.0;
+        let mut missed: f64 = 0.0;
+        for (res, (a, r)) in self
+            .residual_red
+            .iter_mut()
+            .zip(applied.iter().zip(required))
+        {
+            *res = a - r;
+            scale = scale.max(r.abs());
+            missed = missed.max(res.abs());
+        }
+        if missed <= self.round_off_residual * scale {
+            self.qdd_red.copy_from_slice(qdd_des_red);
+            return Ok(false);
+        }
+        body.reduced
+            .forward_dynamics_from_inverse(
+                model,
+                &body.q,
+                qdd_des_red,
+                &self.residual_red,
+                &mut body.dws,
+                &mut self.qdd_red,
+            )
+            .map_err(dynamics(Stage::ForwardDynamics))?;
+        Ok(true)
+    }
+
+    /// Semi-implicit Euler over `dt` (s): rates first, then positions with the new rates.
+    fn integrate(&self, state: &mut State, dt: f64) -> Result<(), StepError> {
+        semi_implicit_euler(&mut state.q, &mut state.qd, &self.qdd_red, dt)
+            .map_err(dynamics(Stage::Integration))
+    }
+}
+
+/// Stage 8: the loads at the cervical levels.
+#[derive(Debug)]
+struct Loads {
+    wrench: Vec<SpatialForce>,
+    tau_full: Vec<f64>,
+    reactions: Vec<JointReaction>,
+    /// Net intersegmental loads: the joint reactions with no force element applied.
+    net_reactions: Vec<JointReaction>,
+    /// Joint index of each cervical level, in [`CERVICAL_LEVELS`] order.
+    level_joints: [usize; CERVICAL_LEVELS.len()],
+}
+
+impl Loads {
+    /// Joint reactions with every force element applied to the bodies, as OpenSim's
+    /// JointReaction (the muscles' point `forces` along their `paths` and the bushing
+    /// wrenches), and the net intersegmental loads, at the accelerations of stage 7.
+    #[allow(clippy::too_many_arguments)]
+    fn compute(
+        &mut self,
+        model: &Model,
+        body: &mut Body,
+        full_forward: bool,
+        base: &BaseMotion,
+        paths: &PathWorkspace,
+        forces: &[f64],
+        out: &mut Outputs,
+    ) -> Result<(), StepError> {
+        let qdd_full = if full_forward {
+            &body.reduced.qdd_full
+        } else {
+            &body.qdd
+        };
+        self.wrench.copy_from_slice(&body.dws.bushing_wrench);
+        paths
+            .add_muscle_wrenches(forces, &mut self.wrench)
+            .map_err(path(Stage::JointReactions))?;
+        joint_reactions(
+            model,
+            &body.q,
+            &body.qd,
+            qdd_full,
+            base,
+            Some(&self.wrench),
+            &mut body.dws,
+            &mut self.tau_full,
+            &mut self.reactions,
+        )
+        .map_err(dynamics(Stage::JointReactions))?;
+        // The net intersegmental loads: the same motion with no force element applied (after
+        // the reactions, so that those keep reusing stage 3's wrench-free joint forces).
+        joint_reactions(
+            model,
+            &body.q,
+            &body.qd,
+            qdd_full,
+            base,
+            None,
+            &mut body.dws,
+            &mut self.tau_full,
+            &mut self.net_reactions,
+        )
+        .map_err(dynamics(Stage::NetLoads))?;
+        for (k, &j) in self.level_joints.iter().enumerate() {
+            out.level_reaction_force[k] = self.reactions[j].force_in_parent;
+            out.level_reaction_moment[k] = self.reactions[j].moment_in_parent;
+            out.level_net_force[k] = self.net_reactions[j].force_in_parent;
+            out.level_net_moment[k] = self.net_reactions[j].moment_in_parent;
+        }
+        Ok(())
+    }
+}
+
+/// Splits the reduced coordinates of `cp` into those some muscle spans (rows of the load-sharing
+/// problem) and the rest (driven by PD joint torques: the torso joint carries every neck
+/// muscle's origin and insertion, so no muscle has a moment arm about it).
+fn muscle_driven(
+    cp: &Coupling,
+    paths: &PathWorkspace,
+    n_muscles: usize,
+) -> (Vec<usize>, Vec<usize>) {
+    let mut muscle_coords = Vec::new();
+    let mut torque_coords = Vec::new();
+    for (r, &full) in cp.independent.iter().enumerate() {
+        let spanned = (0..n_muscles).any(|m| {
+            paths.spanned_coordinates(m).iter().any(|&c| {
+                c == full
+                    || cp
+                        .entries
+                        .iter()
+                        .any(|&(i, col, v)| i == c && col == r && v != 0.0)
+            })
+        });
+        if spanned {
+            muscle_coords.push(r)
+        } else {
+            torque_coords.push(r)
+        }
+    }
+    (muscle_coords, torque_coords)
+}
