@@ -6,6 +6,7 @@
 //! [`Outputs`] and [`State`] types and the methods of [`Simulator`]) is the contract between the
 //! core and `src/fmi/`; the FMI variable table is generated from it.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use nalgebra::Vector3;
@@ -410,6 +411,30 @@ impl State {
     }
 }
 
+/// The neck seated as a pilot (helmet, torso, seat back) once, for any number of simulators with
+/// the same pilot parameters: they share it, read-only.
+#[derive(Debug, Clone)]
+pub struct PilotModel {
+    model: Arc<Model>,
+    settings: PilotSettings,
+}
+
+impl PilotModel {
+    /// Assembles the pilot of `params` (its helmet and seat back) around `neck`.
+    pub fn assemble(neck: &Model, params: &Parameters) -> Result<Self, SimError> {
+        let settings = params.pilot();
+        Ok(PilotModel {
+            model: Arc::new(pilot::assemble_pilot(neck, &settings)?),
+            settings,
+        })
+    }
+
+    /// The assembled model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+}
+
 /// One neck simulation: model, parameters, inputs, state and the outputs of the last step.
 ///
 /// Lifecycle: [`Simulator::new`] (assembles the pilot, validates and sizes everything), then
@@ -417,7 +442,7 @@ impl State {
 /// reflect the last completed internal step (or the initial state right after `new`).
 #[derive(Debug)]
 pub struct Simulator {
-    model: Model,
+    model: Arc<Model>,
     params: Parameters,
     inputs: Inputs,
     state: State,
@@ -499,6 +524,24 @@ impl Simulator {
     /// Builds a simulator for the neck model `neck` (as read from its .osim; the pilot is
     /// assembled here from `params`) at time `start_time` (s).
     pub fn new(neck: Model, params: Parameters, start_time: f64) -> Result<Self, SimError> {
+        Self::with_pilot(&PilotModel::assemble(&neck, &params)?, params, start_time)
+    }
+
+    /// Builds a simulator on an assembled pilot shared with others (sweeps over inputs, or many
+    /// instances with the same helmet and seat, hold one copy of the model); `params` must
+    /// have the pilot parameters it was assembled with.
+    pub fn with_pilot(
+        pilot: &PilotModel,
+        params: Parameters,
+        start_time: f64,
+    ) -> Result<Self, SimError> {
+        if params.pilot() != pilot.settings {
+            return Err(SimError::Model(format!(
+                "the shared pilot model was assembled with {:?}, the parameters ask for {:?}",
+                pilot.settings,
+                params.pilot()
+            )));
+        }
         check_range("internal_step", params.internal_step, 1e-5, 1e-2, "s")?;
         check_range("control.kp", params.kp, 0.0, 1e5, "1/s2")?;
         check_range("control.kd", params.kd, 0.0, 1e3, "1/s")?;
@@ -513,7 +556,7 @@ impl Simulator {
             )?;
         }
         check_pd_stability(params.kp, params.kd, params.internal_step)?;
-        let model = pilot::assemble_pilot(&neck, &params.pilot())?;
+        let model = Arc::clone(&pilot.model);
         let (pipe, controlled) = Pipeline::new(&model, &params)?;
         let inputs = Inputs::default();
         let n_muscles = model.muscles.len();
@@ -907,5 +950,45 @@ mod forward_dynamics_tests {
             let moved: f64 = a.qd.iter().map(|v| v.abs()).sum();
             assert!(moved > 1e-2, "the neck is at rest: Σ|q̇| = {moved}");
         }
+    }
+}
+
+#[cfg(test)]
+mod shared_pilot_tests {
+    use super::*;
+    use crate::model::osim::read_osim_file;
+    use crate::model::packaged::PackagedModel;
+
+    #[test]
+    fn simulators_on_one_pilot_share_it_and_step_as_simulators_of_their_own() {
+        let neck = read_osim_file(&PackagedModel::HyoidNeck.osim()).unwrap();
+        let params = Parameters {
+            posture: PosturePreset::Check6,
+            ..Parameters::default()
+        };
+        let pilot = PilotModel::assemble(&neck, &params).unwrap();
+        let mut a = Simulator::with_pilot(&pilot, params, 0.0).unwrap();
+        let b = Simulator::with_pilot(&pilot, params, 0.0).unwrap();
+        let mut own = Simulator::new(neck.clone(), params, 0.0).unwrap();
+        assert!(std::ptr::eq(a.model(), b.model()) && std::ptr::eq(a.model(), pilot.model()));
+        assert!(!std::ptr::eq(a.model(), own.model()));
+        let mut inputs = Inputs::default();
+        inputs.load_factor.z = -7.5;
+        a.set_inputs(inputs).unwrap();
+        own.set_inputs(inputs).unwrap();
+        a.advance(0.05).unwrap();
+        own.advance(0.05).unwrap();
+        assert_eq!(a.state(), own.state());
+        assert_eq!(a.outputs(), own.outputs());
+
+        let heavier = Parameters {
+            helmet: Helmet {
+                mass: params.helmet.mass + 0.5,
+                ..params.helmet
+            },
+            ..params
+        };
+        let err = Simulator::with_pilot(&pilot, heavier, 0.0).unwrap_err();
+        assert!(err.to_string().contains("shared pilot model"), "{err}");
     }
 }
