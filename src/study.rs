@@ -39,8 +39,9 @@ pub struct StudyConfig {
     pub sample_interval: f64,
 }
 
-/// What [`run_study`] measures (see the module documentation).
-#[derive(Debug, Clone, PartialEq)]
+/// What [`run_study`] measures (see the module documentation). Serialized (as by
+/// `aviator-neck study --json`) with these field names.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct StudyMetrics {
     /// (a) Slope of the C7–T1 compression against +Gz (N/g).
     pub compression_per_g: f64,

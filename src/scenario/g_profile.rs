@@ -38,6 +38,14 @@ pub enum GProfileError {
     /// Fewer than one knot, or times not increasing.
     #[error("profile {0}: needs at least one knot and strictly increasing times")]
     Shape(String),
+    /// A profile cannot be scaled to the asked peak.
+    #[error("profile {name}: {message}")]
+    Scale {
+        /// Profile name.
+        name: String,
+        /// What is wrong, with the allowed range.
+        message: String,
+    },
 }
 
 /// Allowed +Gz in a profile (g) (the FMU's load-factor inputs accept ±15 g).
@@ -225,6 +233,52 @@ impl GProfile {
         GProfile::from_knots(&p, knots)
     }
 
+    /// The same profile with its excursions above 1 G stretched so that its highest knot is
+    /// `peak` (g): every knot's +Gz g becomes 1 + (g − 1)·(peak − 1)/(g_max − 1). Times stay, so
+    /// onset rates scale by the same factor, and 1 G stays 1 G: a sweep over peak G keeps the
+    /// profile's shape and its 1 G rests (the idealized ACM profile, 1 to 7.5 G, scaled to 9 G
+    /// rises at up to 3.4 G/s instead of 2.75).
+    ///
+    /// `peak` must be within [1, 15] g, the profile's highest knot above 1 G, and every scaled
+    /// knot within [`GZ_RANGE`].
+    pub fn scaled_to_peak(&self, peak: f64) -> Result<Self, GProfileError> {
+        let fail = |message: String| GProfileError::Scale {
+            name: self.name.clone(),
+            message,
+        };
+        if !(peak.is_finite() && (1.0..=GZ_RANGE[1]).contains(&peak)) {
+            return Err(fail(format!(
+                "peak = {peak} g is outside the allowed range [1, {}] g",
+                GZ_RANGE[1]
+            )));
+        }
+        let g_max = self.knots.iter().map(|k| k.1).fold(f64::MIN, f64::max);
+        if g_max <= 1.0 {
+            return Err(fail(format!(
+                "its highest +Gz is {g_max} g, not above 1 G, so it has no peak to scale"
+            )));
+        }
+        let s = (peak - 1.0) / (g_max - 1.0);
+        let knots: Vec<(f64, f64)> = self
+            .knots
+            .iter()
+            .map(|&(t, g)| (t, 1.0 + (g - 1.0) * s))
+            .collect();
+        if let Some(&(t, g)) = knots
+            .iter()
+            .find(|k| !(GZ_RANGE[0]..=GZ_RANGE[1]).contains(&k.1))
+        {
+            return Err(fail(format!(
+                "scaled to a peak of {peak} g, the knot at {t} s becomes {g} g, outside [{}, {}] g",
+                GZ_RANGE[0], GZ_RANGE[1]
+            )));
+        }
+        Ok(GProfile {
+            name: format!("{} scaled to {peak} G", self.name),
+            knots,
+        })
+    }
+
     /// +Gz at time t (g).
     pub fn gz(&self, t: f64) -> f64 {
         let k = &self.knots;
@@ -281,6 +335,27 @@ mod tests {
         assert_eq!(p.gz(1.0), 3.0);
         assert_eq!(p.gz(9.0), 5.0);
         assert!(GProfile::from_knots("bad", vec![(1.0, 1.0), (1.0, 2.0)]).is_err());
+    }
+
+    #[test]
+    fn scaling_to_a_peak_keeps_one_g_and_the_times() {
+        let acm = GProfile::acm_idealized();
+        let nine = acm.scaled_to_peak(9.0).unwrap();
+        assert_eq!(nine.knots().len(), acm.knots().len());
+        for (a, b) in acm.knots().iter().zip(nine.knots()) {
+            assert_eq!(a.0, b.0);
+            let expected = 1.0 + (a.1 - 1.0) * 8.0 / 6.5;
+            assert!((b.1 - expected).abs() < 1e-12, "{b:?} against {expected}");
+        }
+        let hi = nine.knots().iter().map(|k| k.1).fold(f64::MIN, f64::max);
+        assert!((hi - 9.0).abs() < 1e-12 && nine.gz(0.0) == 1.0);
+        assert_eq!(acm.scaled_to_peak(7.5).unwrap().knots(), acm.knots());
+        let e = acm.scaled_to_peak(16.0).unwrap_err().to_string();
+        assert!(e.contains("peak = 16") && e.contains("[1, 15]"), "{e}");
+        assert!(GProfile::constant(1.0).scaled_to_peak(5.0).is_err());
+        let low = GProfile::from_knots("low", vec![(0.0, -15.0), (1.0, 2.0)]).unwrap();
+        let e = low.scaled_to_peak(3.0).unwrap_err().to_string();
+        assert!(e.contains("knot at 0 s"), "{e}");
     }
 
     #[test]

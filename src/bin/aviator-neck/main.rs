@@ -6,6 +6,7 @@ mod fatigue_plot;
 mod fit_cmd;
 mod inspect_cmd;
 mod posture_map_cmd;
+mod study_cmd;
 
 use std::process::ExitCode;
 
@@ -68,6 +69,17 @@ enum Command {
     /// gravity is behind the joint) and one heat map DIR/max_g_torso_yaw_<deg>.png per torso yaw.
     /// Errors go to stderr with exit status 1.
     PostureMap(posture_map_cmd::PostureMapArgs),
+    /// One run of the aviator study: the idealized ACM profile scaled to --peak-g, in a posture,
+    /// with a helmet mass and any FMU parameter set by name, and the study's metrics
+    /// (aviator_neck::study::run_study; C7–T1 compression per G, net moment per G, posterior
+    /// force share, fatigue at the end, when the posture is first lost, …).
+    ///
+    /// Parameters are named and range-checked as in the FMU (`--param fatigue.model=1`; the
+    /// names and ranges are those of modelDescription.xml). With --json the metrics are one JSON
+    /// object with the field names of StudyMetrics (units in its documentation; a metric that
+    /// cannot be computed, such as a slope against a constant G, and a posture never lost are
+    /// null). Errors go to stderr with exit status 1.
+    Study(study_cmd::StudyArgs),
 }
 
 fn main() -> ExitCode {
@@ -77,6 +89,7 @@ fn main() -> ExitCode {
         Command::FatigueFit(args) => fit_cmd::run(&args),
         Command::Inspect(args) => inspect_cmd::run(&args),
         Command::PostureMap(args) => posture_map_cmd::run(&args),
+        Command::Study(args) => study_cmd::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
