@@ -32,7 +32,6 @@ import shutil
 import socket
 import subprocess
 import sys
-import tempfile
 import time
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
@@ -148,34 +147,24 @@ def study_args(case, a):
 
 
 def run_study(binary, args):
-    """Runs the program once; returns (metrics, wall time (s), peak RSS (MiB), node name)."""
+    """Runs the program once; returns (metrics, wall time (s), node name)."""
     start = time.perf_counter()
-    with tempfile.TemporaryFile() as err:
-        p = subprocess.Popen([binary, *args], stdout=subprocess.PIPE, stderr=err)
-        out = p.stdout.read()
-        p.stdout.close()
-        # wait4 gives this child's own resource use (getrusage(RUSAGE_CHILDREN) would be the
-        # largest of every child the worker ever had).
-        _, status, usage = os.wait4(p.pid, 0)
-        p.returncode = os.waitstatus_to_exitcode(status)
-        if p.returncode != 0:
-            err.seek(0)
-            message = err.read().decode(errors="replace").strip()
-            raise RuntimeError(f"aviator-neck {' '.join(args)}: exit {p.returncode}: {message}")
-    # ru_maxrss is in KiB on Linux.
-    return (json.loads(out), time.perf_counter() - start, usage.ru_maxrss / 1024.0,
-            socket.gethostname())
+    p = subprocess.run([binary, *args], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"aviator-neck {' '.join(args)}: exit {p.returncode}: "
+                           f"{p.stderr.strip()}")
+    return json.loads(p.stdout), time.perf_counter() - start, socket.gethostname()
 
 
 def row_of(case, result):
-    metrics, wall, rss, node = result
+    metrics, wall, node = result
     row = dict(case)
     for k, v in metrics.items():
         if k == "gz_compared":
             row["gz_at_1s"], row["gz_at_end"] = v
         else:
             row[k] = v
-    row.update(wall_s=wall, max_rss_mib=rss, node=node)
+    row.update(wall_s=wall, node=node)
     return row
 
 
@@ -214,11 +203,11 @@ class Progress:
         if error is not None:
             status = f"FAILED: {error}"
         else:
-            m, wall, rss, _ = result
+            m, wall, _ = result
             lost, per_g = m["posture_first_lost"], m["compression_per_g"]
             status = ("comp./G " + ("-" if per_g is None else f"{per_g:.1f}") + " N/g, "
                       + (f"posture lost at {lost:.2f} s" if lost is not None else "posture held")
-                      + f", {wall:.1f} s, {rss:.0f} MiB")
+                      + f", {wall:.1f} s")
         print(f"[{self.done}/{self.total}] {what}: {status} | {rate:.1f} runs/min on "
               f"{self.workers} CPUs, {left:.0f} s left", file=sys.stderr, flush=True)
 

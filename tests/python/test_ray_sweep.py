@@ -69,7 +69,7 @@ def test_a_tiny_sweep_on_two_workers_matches_a_direct_run(binary, tmp_path):
             assert cell == str(value).lower(), name
         else:
             assert float(cell) == value, f"{name}: table {cell}, direct run {value}"
-    assert float(row["max_rss_mib"]) > 1.0 and float(row["wall_s"]) > 0.0
+    assert float(row["wall_s"]) > 0.0 and row["node"]
 
     # What the table shows: a heavier helmet compresses C7-T1 more per G in both postures.
     per_g = {(r["posture"], float(r["helmet_mass_kg"])): float(r["compression_per_g"])
