@@ -156,9 +156,10 @@ def run_study(binary, args):
     return json.loads(p.stdout), time.perf_counter() - start, socket.gethostname()
 
 
-def row_of(case, result):
+def row_of(case, result, a):
     metrics, wall, node = result
     row = dict(case)
+    row.update(duration_s=a.duration, sample_interval_s=a.sample_interval)
     for k, v in metrics.items():
         if k == "gz_compared":
             row["gz_at_1s"], row["gz_at_end"] = v
@@ -325,7 +326,18 @@ def main(argv=None):
     names = CASE_COLUMNS + list(a.axes)
     done = set()
     if a.resume:
-        done = {key_of(r, names) for r in read_rows(csv_path)}
+        old = read_rows(csv_path)
+        missing = [n for n in names if old and n not in old[0]]
+        if missing:
+            sys.exit(f"ray_sweep: --resume: {csv_path} has no column {', '.join(missing)}; it "
+                     "is from a sweep over other parameters (give another --out)")
+        other = [r for r in old if (number(r.get("duration_s")), number(r.get("sample_interval_s")))
+                 != (a.duration, a.sample_interval)]
+        if other:
+            sys.exit(f"ray_sweep: --resume: {csv_path} holds runs of another --duration or "
+                     f"--sample-interval ({other[0].get('duration_s')} s, "
+                     f"{other[0].get('sample_interval_s')} s); give another --out")
+        done = {key_of(r, names) for r in old}
     elif csv_path.exists():
         csv_path.unlink()
     wanted = list(cases(a))
@@ -343,6 +355,7 @@ def main(argv=None):
     progress = Progress(len(todo), workers)
     failures = []
     header = None
+    interrupted = False
     if a.resume and csv_path.is_file():
         with open(csv_path, newline="") as f:
             header = next(csv.reader(f), None)
@@ -357,7 +370,7 @@ def main(argv=None):
                 failures.append((case, message))
                 progress.update(case, error=message)
                 continue
-            row = row_of(case, result)
+            row = row_of(case, result, a)
             new_file = header is None
             if new_file:
                 header = list(row)
@@ -368,7 +381,8 @@ def main(argv=None):
                 w.writerow([text(row.get(k)) for k in header])
             progress.update(case, result)
     except KeyboardInterrupt:
-        print(f"ray_sweep: interrupted; {csv_path} keeps the {progress.done} runs finished",
+        interrupted = True
+        print(f"ray_sweep: interrupted; {csv_path} keeps the runs finished (--resume goes on)",
               file=sys.stderr)
     finally:
         wall = time.perf_counter() - progress.start
@@ -382,9 +396,11 @@ def main(argv=None):
     for name in ("sweep.csv", "sweep.md", "sweep.png"):
         if (out / name).exists():
             print(f"wrote {out / name}")
+    for case, message in failures:
+        print(f"ray_sweep: failed {case}: {message}", file=sys.stderr)
+    if interrupted:
+        sys.exit(130)
     if failures:
-        for case, message in failures:
-            print(f"ray_sweep: failed {case}: {message}", file=sys.stderr)
         sys.exit(1)
 
 

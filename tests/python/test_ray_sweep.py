@@ -1,7 +1,8 @@
 """The Ray sweep example on a local cluster of 2 workers (examples/ray_sweep.py): a 2 x 2 x 1
 sweep of posture x helmet mass x peak G with one more FMU parameter fixed, its table equal to a
 direct run of `aviator-neck study` in every number, the figure written, and a resumed sweep
-that runs only what is missing. Ray talks over the loopback address only."""
+that runs only what is missing and reports a bad configuration by name. Ray talks over the
+loopback address only."""
 
 import csv
 import json
@@ -81,10 +82,12 @@ def test_a_tiny_sweep_on_two_workers_matches_a_direct_run(binary, tmp_path):
                for line in table) == 4, table
     assert (out / "sweep.png").stat().st_size > 10_000
 
-    # Resumed with a third helmet mass for check-6 only: one new run, the old rows kept.
-    done = sweep(binary, out, "--posture", "check-6", "--helmet-mass", "1.47,2,3", "--resume")
-    assert done.returncode == 0, done.stderr
-    assert "1 runs (2 already in" in done.stderr, done.stderr
+    # Resumed with two more helmet masses for check-6, one of them out of range: the good one
+    # runs, the bad one fails by name and range and the sweep exits 1, the old rows kept.
+    done = sweep(binary, out, "--posture", "check-6", "--helmet-mass", "1.47,2,3,7", "--resume")
+    assert done.returncode == 1, done.stderr
+    assert "2 runs (2 already in" in done.stderr, done.stderr
+    assert "helmet.mass = 7 is outside the allowed range [0, 5] kg" in done.stderr, done.stderr
     rows = rows_of(out / "sweep.csv")
     assert len(rows) == 5
     new = [r for r in rows if float(r["helmet_mass_kg"]) == 2.0]
