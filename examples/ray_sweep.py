@@ -15,7 +15,9 @@ and the sensitivity table), so the sweep measures the same metrics. Writes
 Without --address a local Ray cluster is started (bound to 127.0.0.1, no dashboard, usage
 statistics off); with --address the tasks go to that cluster (`ray start --head` prints it),
 whose nodes must all find the program at the same --binary path with the data/ folder of the
-source tree it was built from beside it (or be given --model, a path valid on every node).
+source tree it was built from beside it (or be given --model, a path valid on every node). A
+cluster started by Ray 2.60's `ray start` uses token authentication: run the sweep with
+RAY_AUTH_MODE=token (docs/hosts.md section 6).
 The program is found, in order, at --binary, $AVIATOR_NECK_BIN, target/release/aviator-neck
 (under $CARGO_TARGET_DIR if set) and `aviator-neck` on PATH; build it with
 `cargo build --release --bin aviator-neck`.
@@ -304,9 +306,11 @@ def start_ray(a):
     """Connects to the cluster at --address, or starts a local one that talks only over the
     loopback address (set before Ray is imported: Ray reads these variables at import)."""
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    if not a.address:
-        # On Linux this makes Ray take 127.0.0.1 as the node's address instead of the
-        # machine's outward one (ray/_private/services.py, get_node_ip_address).
+    host = (a.address or "").removeprefix("ray://").rsplit(":", 1)[0].strip("[]")
+    if not a.address or host == "localhost" or host == "::1" or host.startswith("127."):
+        # On Linux this makes Ray take 127.0.0.1 as this node's address instead of the
+        # machine's outward one (ray/_private/services.py, get_node_ip_address); a driver
+        # joining a cluster on this machine's loopback address needs it as well.
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     import ray
 
