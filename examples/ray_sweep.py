@@ -317,7 +317,10 @@ def start_ray(a):
     if a.address:
         ray.init(address=a.address, log_to_driver=False)
     else:
-        ray.init(num_cpus=a.num_cpus, include_dashboard=False, log_to_driver=False)
+        # "local": a new cluster of this process's own, never one that `ray start` or another
+        # sweep left running on the machine (plain ray.init() would join that).
+        ray.init(address="local", num_cpus=a.num_cpus, include_dashboard=False,
+                 log_to_driver=False)
     return ray
 
 
