@@ -17,16 +17,21 @@
 //! y superior, z right). Aircraft inputs follow aerospace body axes (x forward, y right, z down),
 //! in g for the load factor.
 
+// `unsafe` is the FMI layer's alone: anywhere else it is a compile error.
+#![deny(unsafe_code)]
+
 pub mod codes;
 pub mod control;
 pub mod dynamics;
 pub mod fatigue;
+#[allow(unsafe_code)]
 pub mod fmi;
 pub mod inspect;
 pub mod load_sharing;
 pub mod model;
 pub mod muscle;
 pub mod range;
+#[cfg(feature = "tools")]
 pub mod report;
 pub mod scenario;
 pub mod sim;

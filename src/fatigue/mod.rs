@@ -19,6 +19,7 @@
 //! and capacity as fractions of fresh maximal force (1).
 
 mod affine;
+#[cfg(feature = "tools")]
 pub mod calibration;
 mod compartmental;
 mod compartments;
