@@ -5,9 +5,10 @@
 
 use std::fmt::Write as _;
 
+use super::MODEL_IDENTIFIER;
+use super::fmu_model::FmuModel;
 use super::logging::Category;
 use super::variables::{BaseType, Causality, Start, Unit, Variable, VariableTable};
-use super::{DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_IDENTIFIER};
 
 /// Escapes text for an XML attribute value or element content.
 pub fn xml_escape(s: &str) -> String {
@@ -38,7 +39,7 @@ pub fn xml_double(v: f64) -> String {
     format!("{v:?}")
 }
 
-fn start_attr(v: &Variable) -> String {
+fn start_attr<M: FmuModel>(v: &Variable<M>) -> String {
     match v.start() {
         Some(Start::Real(x)) => format!(" start=\"{}\"", xml_double(x)),
         Some(Start::Integer(i)) => format!(" start=\"{i}\""),
@@ -46,7 +47,7 @@ fn start_attr(v: &Variable) -> String {
     }
 }
 
-fn bounds_attr(v: &Variable) -> String {
+fn bounds_attr<M: FmuModel>(v: &Variable<M>) -> String {
     let mut s = String::new();
     let fmt = |x: f64| match v.base_type() {
         BaseType::Integer => format!("{}", x as i64),
@@ -61,31 +62,25 @@ fn bounds_attr(v: &Variable) -> String {
     s
 }
 
-/// The modelDescription.xml of the model `model_name` with this table.
-pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String {
+/// The modelDescription.xml of `M` with this table, its data named `model_name`.
+pub fn model_description_xml<M: FmuModel>(table: &VariableTable<M>, model_name: &str) -> String {
     let mut x = String::new();
     let version = env!("CARGO_PKG_VERSION");
+    let identifier = M::IDENTIFIER;
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_IDENTIFIER}\"\n  \
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{identifier}\"\n  \
          guid=\"{}\"\n  description=\"{}\"\n  version=\"{version}\"\n  license=\"{}\"\n  \
          generationTool=\"aviator-neck {version}\"\n  variableNamingConvention=\"structured\"\n  \
          numberOfEventIndicators=\"0\">",
         table.guid(),
-        xml_escape(&format!(
-            "Fatigable neck musculoskeletal model of a fighter pilot (neck model: {model_name}): \
-             cervical joint loads, muscle forces, activations and fatigue under aircraft load \
-             factor"
-        )),
-        xml_escape(
-            "Code: MIT OR Apache-2.0. Model data in resources/: MIT Use Agreement \
-             (Mortensen, Vasavada and Merryweather 2018), see resources/LICENSE-MIT-Use-Agreement.txt"
-        ),
+        xml_escape(&M::description(model_name)),
+        xml_escape(M::LICENSE),
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
+        "  <CoSimulation\n    modelIdentifier=\"{identifier}\"\n    \
          needsExecutionTool=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    \
          canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    \
          canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
@@ -132,8 +127,8 @@ pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String 
     let _ = writeln!(
         x,
         "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        xml_double(DEFAULT_STOP_TIME),
-        xml_double(DEFAULT_STEP_SIZE)
+        xml_double(M::DEFAULT_STOP_TIME),
+        xml_double(M::DEFAULT_STEP_SIZE)
     );
 
     x.push_str("  <ModelVariables>\n");
@@ -169,7 +164,7 @@ pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String 
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    let outputs: Vec<&Variable> = table
+    let outputs: Vec<&Variable<M>> = table
         .variables()
         .iter()
         .filter(|v| v.causality() == Causality::Output)
@@ -343,26 +338,7 @@ springs stop it beyond each coordinate's range.</li>
         guid = table.guid(),
         model = html_escape(model_name),
     );
-    for v in table.variables() {
-        let num = |x: Option<f64>| x.map(|x| format!("{x}")).unwrap_or_default();
-        let start = match v.start() {
-            Some(Start::Real(x)) => format!("{x}"),
-            Some(Start::Integer(i)) => format!("{i}"),
-            None => String::new(),
-        };
-        let _ = writeln!(
-            h,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            html_escape(&v.name),
-            v.causality().name(),
-            v.base_type().name(),
-            v.unit().map(Unit::name).unwrap_or(""),
-            num(v.min()),
-            num(v.max()),
-            start,
-            html_escape(&v.description)
-        );
-    }
+    h.push_str(&variable_rows_html(table));
     h.push_str(
         r#"</table>
 
@@ -385,6 +361,32 @@ moment-generating capacity of human neck muscles. Spine 23(4):412&ndash;422.</li
 </html>
 "#,
     );
+    h
+}
+
+/// One `<tr>` per variable: name, causality, type, unit, min, max, start, description.
+pub fn variable_rows_html<M: FmuModel>(table: &VariableTable<M>) -> String {
+    let mut h = String::new();
+    for v in table.variables() {
+        let num = |x: Option<f64>| x.map(|x| format!("{x}")).unwrap_or_default();
+        let start = match v.start() {
+            Some(Start::Real(x)) => format!("{x}"),
+            Some(Start::Integer(i)) => format!("{i}"),
+            None => String::new(),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            html_escape(&v.name),
+            v.causality().name(),
+            v.base_type().name(),
+            v.unit().map(Unit::name).unwrap_or(""),
+            num(v.min()),
+            num(v.max()),
+            start,
+            html_escape(&v.description)
+        );
+    }
     h
 }
 

@@ -1,5 +1,6 @@
 //! The 34 exported FMI 2.0 functions (common + Co-Simulation). Each one: null checks, then
-//! `catch_unwind`, then the state-machine check, then delegation to [`Instance`]. A panic
+//! `catch_unwind`, then the state-machine check, then delegation to the instance (a
+//! [`Component`]: an [`super::instance::Instance`] of whichever model the GUID chose). A panic
 //! becomes `fmi2Fatal` with a log message, never an unwind into the host. Every signature is
 //! checked at compile time against the fmi-sys typedefs (`const _: fmi2XxxTYPE = ...`).
 
@@ -10,8 +11,10 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use fmi_sys::fmi2::*;
 
-use super::instance::{Failure, INSTANCE_MAGIC, Instance, StateHandle};
+use super::component::{Component, Handle};
+use super::instance::{Failure, INSTANCE_MAGIC, StateHandle};
 use super::logging::Logger;
+use super::models::{self, Request};
 use super::resources;
 use super::state_machine::{Call, Phase, allowed};
 
@@ -57,14 +60,14 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 
 /// The instance behind a component handle; None for NULL or a handle that is not a live
 /// instance of this FMU.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut dyn Component> {
     if c.is_null() {
         return None;
     }
     // SAFETY: a non-null component is one we returned from fmi2Instantiate; the magic number
     // catches a freed or foreign handle in the common cases.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+    let handle = unsafe { &mut *(c as *mut Handle) };
+    (handle.magic == INSTANCE_MAGIC).then_some(&mut *handle.component)
 }
 
 fn null_argument(what: &str) -> Failure {
@@ -74,10 +77,10 @@ fn null_argument(what: &str) -> Failure {
 /// Runs `body` for `function` under the panic guard and the state machine, and turns its
 /// result into a status (logging failures and moving to the error phase on fmi2Error).
 pub(crate) fn run(
-    inst: &mut Instance,
+    inst: &mut dyn Component,
     function: &str,
     call: Call,
-    body: impl FnOnce(&mut Instance) -> Result<(), Failure>,
+    body: impl FnOnce(&mut dyn Component) -> Result<(), Failure>,
 ) -> fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         if !allowed(call, inst.phase()) {
@@ -91,7 +94,7 @@ pub(crate) fn run(
                      no step to cancel)",
                 );
             }
-            inst.logger.error(&message);
+            inst.logger().error(&message);
             if inst.phase() != Phase::Fatal {
                 inst.set_phase(Phase::Error);
             }
@@ -113,7 +116,7 @@ pub(crate) fn run(
     }));
     outcome.unwrap_or_else(|payload| {
         inst.set_phase(Phase::Fatal);
-        inst.logger.fatal(&format!(
+        inst.logger().fatal(&format!(
             "{function}: internal error (panic: {}); this instance cannot be used any more",
             panic_message(&*payload)
         ));
@@ -136,7 +139,7 @@ unsafe fn guarded(
     c: fmi2Component,
     function: &str,
     call: Call,
-    body: impl FnOnce(&mut Instance) -> Result<(), Failure>,
+    body: impl FnOnce(&mut dyn Component) -> Result<(), Failure>,
 ) -> fmi2Status {
     // SAFETY: forwarded contract of the exported function.
     match unsafe { instance(c) } {
@@ -180,7 +183,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 let name = c_str(p, "a category name").map_err(Failure::Error)?;
                 names.push(name.ok_or_else(|| null_argument("a category name"))?);
             }
-            inst.logger
+            inst.logger()
                 .set_debug_logging(loggingOn != 0, &names)
                 .map_err(Failure::Error)
         })
@@ -190,8 +193,8 @@ const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
 
 // ---- creation and destruction ----
 
-/// `fmi2Instantiate`: loads the model from `resources/`, checks the GUID; NULL (after logging
-/// the reason, when there is a logger) on any failure.
+/// `fmi2Instantiate`: the model whose GUID the host gives ([`models::MODELS`]), with its data
+/// from `resources/`; NULL (after logging the reason, when there is a logger) on any failure.
 ///
 /// # Safety
 /// FMI 2.0 calling contract.
@@ -248,22 +251,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(d) => d,
             Err(e) => return fail(e.to_string()),
         };
-        let model = match resources::load_model(&dir) {
-            Ok(m) => m,
-            Err(e) => return fail(e.to_string()),
+        let request = Request {
+            guid,
+            resource_dir: &dir,
+            callbacks,
+            instance_name: name,
+            logging_on: loggingOn != 0,
         };
-        let inst = match Instance::new(model, callbacks, name, loggingOn != 0) {
-            Ok(i) => i,
-            Err(e) => return fail(e.to_string()),
-        };
-        if inst.guid() != guid {
-            return fail(format!(
-                "fmuGUID {guid} does not match this FMU's {} (modelDescription.xml and \
-                 resources/ come from different builds)",
-                inst.guid()
-            ));
+        match models::instantiate_by_guid(&request) {
+            Ok(component) => Box::into_raw(Box::new(Handle::new(component))) as fmi2Component,
+            Err(reason) => fail(reason),
         }
-        Box::into_raw(Box::new(inst)) as fmi2Component
     }));
     result.unwrap_or_else(|payload| {
         // SAFETY: as above.
@@ -284,12 +282,13 @@ const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // SAFETY: see `instance`.
-    let Some(inst) = (unsafe { instance(c) }) else {
+    if unsafe { instance(c) }.is_none() {
         return;
-    };
-    inst.magic = 0;
-    // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed only here.
-    let boxed = unsafe { Box::from_raw(c as *mut Instance) };
+    }
+    // SAFETY: `c` is a live handle (checked above) from Box::into_raw in fmi2Instantiate, freed
+    // only here; clearing the magic first makes a second free a no-op in the common case.
+    let mut boxed = unsafe { Box::from_raw(c as *mut Handle) };
+    boxed.magic = 0;
     let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
 }
 const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
@@ -983,13 +982,17 @@ mod tests {
         }
     }
 
-    fn vr(c: fmi2Component, name: &str) -> u32 {
+    /// The neck instance behind a live handle.
+    fn neck<'a>(c: fmi2Component) -> &'a mut crate::fmi::instance::Instance {
         unsafe { instance(c) }
             .unwrap()
-            .table()
-            .by_name(name)
-            .unwrap()
-            .value_reference
+            .as_any()
+            .downcast_mut()
+            .expect("a neck instance")
+    }
+
+    fn vr(c: fmi2Component, name: &str) -> u32 {
+        neck(c).table().by_name(name).unwrap().value_reference
     }
 
     #[test]
@@ -1412,7 +1415,7 @@ mod tests {
             fmi2EnterInitializationMode(c);
             fmi2ExitInitializationMode(c);
             assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), fmi2Status_fmi2OK);
-            instance(c).unwrap().inject_step_failure = Some(crate::sim::SimError::StepFailed {
+            neck(c).inject_step_failure = Some(crate::sim::SimError::StepFailed {
                 time: 0.015,
                 reason: "the state became non-finite".into(),
             });

@@ -17,11 +17,11 @@
 
 use sha2::{Digest, Sha256};
 
+use super::fmu_model::FmuModel;
+use super::neck::AviatorNeck;
 use super::state_machine::Phase;
 use super::variables::{Kind, VariableTable};
-use crate::model::Model;
 use crate::range::check_range;
-use crate::sim::{Inputs, Outputs, Parameters, State};
 
 /// Magic bytes opening every serialized state.
 pub const MAGIC: [u8; 8] = *b"AVNECKst";
@@ -30,12 +30,12 @@ pub const FORMAT_VERSION: u32 = 1;
 const HEADER_LEN: usize = 8 + 4 + 32 + 8;
 
 /// What the host sets: parameters and inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Values {
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Values<M: FmuModel = AviatorNeck> {
     /// Parameters.
-    pub parameters: Parameters,
+    pub parameters: M::Parameters,
     /// Inputs.
-    pub inputs: Inputs,
+    pub inputs: M::Inputs,
 }
 
 /// `fmi2SetupExperiment`'s arguments.
@@ -61,7 +61,7 @@ impl Default for Experiment {
 
 /// A copy of everything an instance needs to continue from a point, bit for bit.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SavedState {
+pub struct SavedState<M: FmuModel = AviatorNeck> {
     /// State-machine phase.
     pub phase: Phase,
     /// Experiment settings.
@@ -73,11 +73,11 @@ pub struct SavedState {
     /// Whether the FMU asked to stop (after a discarded step).
     pub terminated: bool,
     /// Parameters and inputs as set.
-    pub values: Values,
+    pub values: Values<M>,
     /// Outputs of the last completed step.
-    pub outputs: Outputs,
+    pub outputs: M::Outputs,
     /// The simulator's parameters and state, once it exists.
-    pub simulator: Option<(Parameters, State)>,
+    pub simulator: Option<(M::Parameters, M::State)>,
 }
 
 /// Why bytes were refused.
@@ -122,17 +122,12 @@ pub enum StateError {
 
 /// The hash that ties a state to this model and build: the variable table, the crate version
 /// and the model itself.
-pub fn model_hash(table: &VariableTable, model: &Model) -> [u8; 32] {
+pub fn model_hash<M: FmuModel>(table: &VariableTable<M>, model: &M::Data) -> [u8; 32] {
     let mut h = Sha256::new();
     h.update(b"aviator-neck FMU state\n");
     h.update(table.digest());
     h.update(format!("{model:?}").as_bytes());
     h.finalize().into()
-}
-
-/// Sizes of a [`State`]: q, qd, fatigue, activation.
-pub fn state_shape(s: &State) -> [usize; 4] {
-    [s.q.len(), s.qd.len(), s.fatigue.len(), s.activation.len()]
 }
 
 fn put_f64(out: &mut Vec<u8>, v: f64) {
@@ -145,7 +140,7 @@ fn put_option(out: &mut Vec<u8>, v: Option<f64>) {
 }
 
 /// The values of the parameter rows, in table order (Integer codes as exact f64).
-fn parameter_values(table: &VariableTable, p: &Parameters) -> Vec<f64> {
+fn parameter_values<M: FmuModel>(table: &VariableTable<M>, p: &M::Parameters) -> Vec<f64> {
     table
         .variables()
         .iter()
@@ -158,7 +153,11 @@ fn parameter_values(table: &VariableTable, p: &Parameters) -> Vec<f64> {
 }
 
 /// Serializes `s` for the model with hash `hash`.
-pub fn serialize(s: &SavedState, table: &VariableTable, hash: &[u8; 32]) -> Vec<u8> {
+pub fn serialize<M: FmuModel>(
+    s: &SavedState<M>,
+    table: &VariableTable<M>,
+    hash: &[u8; 32],
+) -> Vec<u8> {
     let mut p = Vec::new();
     p.push(s.phase.code());
     p.push(u8::from(s.terminated));
@@ -173,8 +172,8 @@ pub fn serialize(s: &SavedState, table: &VariableTable, hash: &[u8; 32]) -> Vec<
     for v in table.variables() {
         match v.kind {
             Kind::RealInput { get, .. } => put_f64(&mut p, get(&s.values.inputs)),
-            Kind::RealOutput { source, .. } => put_f64(&mut p, source.read(&s.outputs)),
-            Kind::BooleanOutput(source) => p.push(u8::from(source.read(&s.outputs))),
+            Kind::RealOutput { source, .. } => put_f64(&mut p, M::read_real(source, &s.outputs)),
+            Kind::BooleanOutput(source) => p.push(u8::from(M::read_boolean(source, &s.outputs))),
             Kind::RealParameter { .. } | Kind::IntegerParameter { .. } => {}
         }
     }
@@ -185,10 +184,10 @@ pub fn serialize(s: &SavedState, table: &VariableTable, hash: &[u8; 32]) -> Vec<
             for v in parameter_values(table, params) {
                 put_f64(&mut p, v);
             }
-            for n in state_shape(state) {
+            for n in M::state_shape(state) {
                 p.extend_from_slice(&(n as u64).to_le_bytes());
             }
-            for v in state.flatten() {
+            for v in M::flatten_state(state) {
                 put_f64(&mut p, v);
             }
         }
@@ -264,8 +263,11 @@ impl<'a> Reader<'a> {
 }
 
 /// Reads the parameter rows into `Parameters`, each range-checked as `fmi2SetReal` would.
-fn read_parameters(r: &mut Reader, table: &VariableTable) -> Result<Parameters, StateError> {
-    let mut p = Parameters::default();
+fn read_parameters<M: FmuModel>(
+    r: &mut Reader,
+    table: &VariableTable<M>,
+) -> Result<M::Parameters, StateError> {
+    let mut p = M::Parameters::default();
     for v in table.variables() {
         match v.kind {
             Kind::RealParameter {
@@ -298,13 +300,13 @@ fn read_parameters(r: &mut Reader, table: &VariableTable) -> Result<Parameters, 
 
 /// Reads bytes written by [`serialize`] for this table, model hash and simulator state shape,
 /// into a state shaped like `outputs_template`.
-pub fn deserialize(
+pub fn deserialize<M: FmuModel>(
     bytes: &[u8],
-    table: &VariableTable,
+    table: &VariableTable<M>,
     hash: &[u8; 32],
-    shape: [usize; 4],
-    outputs_template: &Outputs,
-) -> Result<SavedState, StateError> {
+    shape: &[usize],
+    outputs_template: &M::Outputs,
+) -> Result<SavedState<M>, StateError> {
     if bytes.len() < HEADER_LEN + 4 {
         return Err(StateError::TooShort(bytes.len()));
     }
@@ -346,7 +348,7 @@ pub fn deserialize(
     let time = r.finite("time")?;
     let last_successful_time = r.finite("last successful time")?;
     let parameters = read_parameters(&mut r, table)?;
-    let mut inputs = Inputs::default();
+    let mut inputs = M::Inputs::default();
     let mut outputs = outputs_template.clone();
     for v in table.variables() {
         match v.kind {
@@ -364,42 +366,34 @@ pub fn deserialize(
             }
             Kind::RealOutput { source, .. } => {
                 let x = r.finite(&v.name)?;
-                if !source.write(&mut outputs, x) {
+                if !M::write_real(source, &mut outputs, x) {
                     return Err(StateError::Payload(format!("{} has no slot", v.name)));
                 }
             }
-            Kind::BooleanOutput(source) => source.write(&mut outputs, r.bool(&v.name)?),
+            Kind::BooleanOutput(source) => M::write_boolean(source, &mut outputs, r.bool(&v.name)?),
             Kind::RealParameter { .. } | Kind::IntegerParameter { .. } => {}
         }
     }
     let simulator = if r.bool("simulator flag")? {
         let params = read_parameters(&mut r, table)?;
-        let mut got = [0usize; 4];
-        for (g, what) in got.iter_mut().zip(["q", "qd", "fatigue", "activation"]) {
+        let mut got = vec![0usize; M::STATE_PARTS.len()];
+        for (g, what) in got.iter_mut().zip(M::STATE_PARTS) {
             let n = r.u64(&format!("length of {what}"))?;
             *g = usize::try_from(n).unwrap_or(usize::MAX);
         }
         if got != shape {
             return Err(StateError::Payload(format!(
-                "simulator state sizes (q, qd, fatigue, activation) are {got:?}; this model's are {shape:?}"
+                "simulator state sizes ({}) are {got:?}; this model's are {shape:?}",
+                M::STATE_PARTS.join(", ")
             )));
         }
-        let mut state = State {
-            time: 0.0,
-            steps: 0,
-            q: vec![0.0; shape[0]],
-            qd: vec![0.0; shape[1]],
-            fatigue: vec![0.0; shape[2]],
-            activation: vec![0.0; shape[3]],
-        };
-        let n = 2 + shape.iter().sum::<usize>();
+        let n = M::flat_len(shape);
         let mut flat = Vec::with_capacity(n);
         for _ in 0..n {
             flat.push(r.f64("simulator state")?);
         }
-        state
-            .unflatten(&flat)
-            .map_err(|e| StateError::Payload(e.to_string()))?;
+        let state =
+            M::unflatten_state(shape, &flat).map_err(|e| StateError::Payload(e.to_string()))?;
         Some((params, state))
     } else {
         None
@@ -426,13 +420,13 @@ pub fn deserialize(
 mod tests {
     use super::*;
     use crate::fmi::test_support::neck_model;
-    use crate::sim::Simulator;
+    use crate::sim::{Inputs, Outputs, Parameters, Simulator};
     use proptest::prelude::*;
 
     struct Fixture {
         table: VariableTable,
         hash: [u8; 32],
-        shape: [usize; 4],
+        shape: Vec<usize>,
         outputs: Outputs,
         state: SavedState,
     }
@@ -471,7 +465,7 @@ mod tests {
         };
         Fixture {
             hash: model_hash(&table, &model),
-            shape: state_shape(sim.state()),
+            shape: AviatorNeck::state_shape(sim.state()),
             outputs: sim.outputs().clone(),
             table,
             state,
@@ -479,7 +473,7 @@ mod tests {
     }
 
     fn read(f: &Fixture, bytes: &[u8]) -> Result<SavedState, StateError> {
-        deserialize(bytes, &f.table, &f.hash, f.shape, &f.outputs)
+        deserialize(bytes, &f.table, &f.hash, &f.shape, &f.outputs)
     }
 
     /// Rewrites the CRC so that a deliberate change reaches the later checks.

@@ -8,13 +8,15 @@ use fmi_sys::fmi2::{
     fmi2StatusKind_fmi2Terminated,
 };
 
+use super::fmu_model::FmuModel;
 use super::fmu_state::{self, Experiment, SavedState, Values};
 use super::logging::{Category, Logger};
+use super::neck::AviatorNeck;
 use super::state_machine::Phase;
 use super::variables::{BaseType, Causality, Kind, TableError, Variable, VariableTable};
 use crate::model::Model;
 use crate::range::check_range;
-use crate::sim::{InputRange, Inputs, Outputs, Parameters, SimError, Simulator};
+use crate::sim::{InputRange, SimError};
 
 /// How a call failed.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,39 +35,38 @@ fn error<T>(message: impl Into<String>) -> Result<T, Failure> {
 /// Marks live instances; cleared when freed, so a stale handle is refused rather than used.
 pub const INSTANCE_MAGIC: u64 = 0x4156_4e45_434b_464d;
 
-/// An opaque handle of a saved FMU state, as given to the host.
-pub type StateHandle = *const SavedState;
+/// An opaque handle of a saved FMU state, as given to the host (the address of a
+/// [`SavedState`] of the instance's model).
+pub type StateHandle = *const ();
 
 /// Relative tolerance on the host's `currentCommunicationPoint` and `stopTime`.
 const TIME_TOLERANCE: f64 = 1e-9;
 
-/// One instance of the FMU.
+/// One instance of the FMU of model `M`.
 #[derive(Debug)]
-pub struct Instance {
-    /// [`INSTANCE_MAGIC`] while the instance is alive.
-    pub magic: u64,
+pub struct Instance<M: FmuModel = AviatorNeck> {
     /// The host's logger.
     pub logger: Logger,
     phase: Phase,
-    model: Model,
-    table: VariableTable,
+    model: M::Data,
+    table: VariableTable<M>,
     guid: String,
     model_hash: [u8; 32],
     /// Outputs and state sizes of a simulator with default parameters.
-    initial_outputs: Outputs,
-    state_shape: [usize; 4],
-    values: Values,
-    outputs: Outputs,
+    initial_outputs: M::Outputs,
+    state_shape: Vec<usize>,
+    values: Values<M>,
+    outputs: M::Outputs,
     /// Built at exit of initialisation (or earlier, to answer `fmi2GetReal` in initialisation
     /// mode); dropped when a parameter changes before that.
-    simulator: Option<Simulator>,
+    simulator: Option<M::Engine>,
     experiment: Experiment,
     time: f64,
     last_successful_time: f64,
     terminated: bool,
     /// Boxed so that each handle given to the host keeps its address while the list grows.
     #[allow(clippy::vec_box)]
-    saved: Vec<Box<SavedState>>,
+    saved: Vec<Box<SavedState<M>>>,
     /// Warnings of the current call: the call returns fmi2Warning and logs them.
     warnings: Vec<String>,
     /// Test seam: the next step fails with this error instead of advancing.
@@ -77,35 +78,39 @@ pub struct Instance {
 #[derive(Debug, thiserror::Error)]
 pub enum InstantiateError {
     /// The simulator rejects the model.
-    #[error("the neck model cannot be simulated: {0}")]
+    #[error("the model cannot be simulated: {0}")]
     Simulator(#[from] SimError),
     /// The variable table cannot be built.
     #[error("the variable table cannot be built: {0}")]
     Table(#[from] TableError),
 }
 
-/// The variable table of `model`, from a simulator with default parameters.
-pub fn table_for(model: &Model) -> Result<VariableTable, InstantiateError> {
-    let sim = Simulator::new(model.clone(), Parameters::default(), 0.0)?;
-    Ok(VariableTable::new(&sim)?)
+/// The variable table of `M` with `data`, from an engine with default parameters.
+pub fn table_of<M: FmuModel>(data: &M::Data) -> Result<VariableTable<M>, InstantiateError> {
+    let engine = M::build(data, M::Parameters::default(), 0.0)?;
+    Ok(M::table(&engine)?)
 }
 
-impl Instance {
+/// The variable table of the neck `model`, from a simulator with default parameters.
+pub fn table_for(model: &Model) -> Result<VariableTable, InstantiateError> {
+    table_of::<AviatorNeck>(model)
+}
+
+impl<M: FmuModel> Instance<M> {
     /// A new instance in the instantiated phase, every value at its default.
     pub fn new(
-        model: Model,
+        model: M::Data,
         callbacks: fmi2CallbackFunctions,
         instance_name: &str,
         logging_on: bool,
-    ) -> Result<Instance, InstantiateError> {
-        let sim = Simulator::new(model.clone(), Parameters::default(), 0.0)?;
-        let table = VariableTable::new(&sim)?;
+    ) -> Result<Self, InstantiateError> {
+        let sim = M::build(&model, M::Parameters::default(), 0.0)?;
+        let table = M::table(&sim)?;
         let guid = table.guid();
         let model_hash = fmu_state::model_hash(&table, &model);
-        let initial_outputs = sim.outputs().clone();
-        let state_shape = fmu_state::state_shape(sim.state());
+        let initial_outputs = M::outputs(&sim).clone();
+        let state_shape = M::state_shape(M::state(&sim));
         Ok(Instance {
-            magic: INSTANCE_MAGIC,
             logger: Logger::new(callbacks, instance_name, logging_on),
             phase: Phase::Instantiated,
             model,
@@ -115,10 +120,7 @@ impl Instance {
             outputs: initial_outputs.clone(),
             initial_outputs,
             state_shape,
-            values: Values {
-                parameters: Parameters::default(),
-                inputs: Inputs::default(),
-            },
+            values: Values::default(),
             simulator: None,
             experiment: Experiment::default(),
             time: 0.0,
@@ -137,7 +139,7 @@ impl Instance {
     }
 
     /// The variable table.
-    pub fn table(&self) -> &VariableTable {
+    pub fn table(&self) -> &VariableTable<M> {
         &self.table
     }
 
@@ -219,10 +221,7 @@ impl Instance {
     /// Saved FMU states stay valid.
     pub fn reset(&mut self) -> Result<(), Failure> {
         self.phase = Phase::Instantiated;
-        self.values = Values {
-            parameters: Parameters::default(),
-            inputs: Inputs::default(),
-        };
+        self.values = Values::default();
         self.outputs.clone_from(&self.initial_outputs);
         self.simulator = None;
         self.experiment = Experiment::default();
@@ -237,39 +236,27 @@ impl Instance {
         if self.simulator.is_some() {
             return Ok(());
         }
-        let sim = Simulator::new(
-            self.model.clone(),
+        let sim = M::build(
+            &self.model,
             self.values.parameters,
             self.experiment.start_time,
         )
         .map_err(|e| Failure::Error(format!("the simulator cannot be built: {e}")))?;
-        self.check_output_shape(sim.outputs())?;
+        self.check_output_shape(M::outputs(&sim))?;
         let mut sim = sim;
         // The outputs at the end of initialisation are those of the initial inputs.
-        sim.set_inputs(self.values.inputs).map_err(fail_sim)?;
-        sim.refresh_outputs().map_err(fail_sim)?;
-        self.outputs.clone_from(sim.outputs());
+        M::set_inputs(&mut sim, self.values.inputs).map_err(fail_sim)?;
+        M::refresh_outputs(&mut sim).map_err(fail_sim)?;
+        self.outputs.clone_from(M::outputs(&sim));
         self.simulator = Some(sim);
         Ok(())
     }
 
     /// The table's output rows were sized from default parameters; refuse a simulator whose
     /// outputs have another shape rather than report wrong numbers.
-    fn check_output_shape(&self, o: &Outputs) -> Result<(), Failure> {
+    fn check_output_shape(&self, o: &M::Outputs) -> Result<(), Failure> {
         let t = &self.initial_outputs;
-        let sizes = |o: &Outputs| {
-            [
-                o.level_reaction_force.len(),
-                o.level_reaction_moment.len(),
-                o.level_net_force.len(),
-                o.level_net_moment.len(),
-                o.muscle_force.len(),
-                o.muscle_activation.len(),
-                o.muscle_active.len(),
-                o.muscle_fatigued.len(),
-                o.unmet_torque.len(),
-            ]
-        };
+        let sizes = M::output_shape;
         if sizes(o) == sizes(t) {
             Ok(())
         } else {
@@ -294,20 +281,21 @@ impl Instance {
         let tol = TIME_TOLERANCE * (1.0 + self.time.abs().max(t.abs()));
         let drift = t - self.time;
         // A host replaying rounded times (a CSV with 6 decimals) may be off by far more than
-        // round-off: up to half an internal step it continues from the host's time, with a
-        // warning; beyond that the host is really out of step.
-        let half_step = 0.5 * self.values.parameters.internal_step;
-        if !(t.is_finite() && drift.abs() <= tol.max(half_step)) {
+        // round-off: up to the model's slack (the neck: half an internal step) it continues
+        // from the host's time, with a warning; beyond that the host is really out of step.
+        let slack = M::time_slack(&self.values.parameters);
+        let slack_name = M::TIME_SLACK_NAME;
+        if !(t.is_finite() && drift.abs() <= tol.max(slack)) {
             return error(format!(
                 "currentCommunicationPoint = {t} s does not match the FMU's time {} s (at most \
-                 half an internal step, {half_step} s, apart)",
+                 {slack_name}, {slack} s, apart)",
                 self.time
             ));
         }
         if drift.abs() > tol {
             self.warnings.push(format!(
                 "currentCommunicationPoint = {t} s differs from the FMU's time {} s by {drift:e} \
-                 s (within half an internal step); continuing from the host's time",
+                 s (within {slack_name}); continuing from the host's time",
                 self.time
             ));
         }
@@ -323,8 +311,8 @@ impl Instance {
         let Some(sim) = self.simulator.as_mut() else {
             return error("no simulator: fmi2ExitInitializationMode did not complete");
         };
-        if *sim.inputs() != inputs {
-            sim.set_inputs(inputs).map_err(fail_sim)?;
+        if *M::inputs(sim) != inputs {
+            M::set_inputs(sim, inputs).map_err(fail_sim)?;
         }
         // Integrate over h from the host's t, so the time never drifts from the host's (and the
         // core snaps a whole number of internal steps to the exact internal step, so hosts that
@@ -332,19 +320,19 @@ impl Instance {
         #[cfg(test)]
         let result = match self.inject_step_failure.take() {
             Some(e) => Err(e),
-            None => sim.advance_from(t, h),
+            None => M::advance_from(sim, t, h),
         };
         #[cfg(not(test))]
-        let result = sim.advance_from(t, h);
+        let result = M::advance_from(sim, t, h);
         match result {
             Ok(()) => {
-                self.outputs.clone_from(sim.outputs());
+                self.outputs.clone_from(M::outputs(sim));
                 self.time = t_end;
                 self.last_successful_time = t_end;
                 Ok(())
             }
             Err(SimError::StepFailed { time, reason }) => {
-                self.outputs.clone_from(sim.outputs());
+                self.outputs.clone_from(M::outputs(sim));
                 self.time = time;
                 self.last_successful_time = time;
                 self.terminated = true;
@@ -391,7 +379,7 @@ impl Instance {
 
     // ---- values ----
 
-    fn variable(&self, vr: u32, base: BaseType) -> Result<&Variable, Failure> {
+    fn variable(&self, vr: u32, base: BaseType) -> Result<&Variable<M>, Failure> {
         match self.table.get(vr) {
             Some(v) if v.base_type() == base => Ok(v),
             Some(v) => error(format!(
@@ -423,7 +411,7 @@ impl Instance {
             *o = match self.variable(*vr, BaseType::Real)?.kind {
                 Kind::RealParameter { get, .. } => get(&self.values.parameters),
                 Kind::RealInput { get, .. } => get(&self.values.inputs),
-                Kind::RealOutput { source, .. } => source.read(&self.outputs),
+                Kind::RealOutput { source, .. } => M::read_real(source, &self.outputs),
                 Kind::IntegerParameter { .. } | Kind::BooleanOutput(_) => unreachable!("base type"),
             };
         }
@@ -447,7 +435,7 @@ impl Instance {
         self.prepare_get()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = match self.variable(*vr, BaseType::Boolean)?.kind {
-                Kind::BooleanOutput(source) => source.read(&self.outputs),
+                Kind::BooleanOutput(source) => M::read_boolean(source, &self.outputs),
                 _ => unreachable!("base type"),
             };
         }
@@ -455,7 +443,7 @@ impl Instance {
     }
 
     /// Refuses setting `v` in the current phase, by causality.
-    fn check_settable(&self, v: &Variable) -> Result<(), Failure> {
+    fn check_settable(&self, v: &Variable<M>) -> Result<(), Failure> {
         match v.causality() {
             Causality::Input => Ok(()),
             Causality::Parameter
@@ -473,7 +461,7 @@ impl Instance {
     }
 
     /// Applies new values at once (all were checked).
-    fn commit(&mut self, new: Values) {
+    fn commit(&mut self, new: Values<M>) {
         // Before the end of initialisation the simulator is a preview built from the values
         // set so far (the initial outputs depend on parameters and inputs): rebuild it on change.
         let initialising = matches!(self.phase, Phase::Instantiated | Phase::InitializationMode);
@@ -511,7 +499,7 @@ impl Instance {
                     ..
                 } => {
                     let checked = check_range(&v.name, x, min, max, unit.name());
-                    let x = match (checked, new.parameters.input_range) {
+                    let x = match (checked, M::input_range(&new.parameters)) {
                         (Ok(()), _) => x,
                         // NaN has no nearest value in the range: always refused.
                         (Err(e), InputRange::Clamp) if !x.is_nan() => {
@@ -572,7 +560,7 @@ impl Instance {
 
     // ---- FMU states ----
 
-    fn snapshot(&self) -> SavedState {
+    fn snapshot(&self) -> SavedState<M> {
         SavedState {
             phase: self.phase,
             experiment: self.experiment,
@@ -584,14 +572,14 @@ impl Instance {
             simulator: self
                 .simulator
                 .as_ref()
-                .map(|s| (*s.parameters(), s.state().clone())),
+                .map(|s| (*M::parameters(s), M::state(s).clone())),
         }
     }
 
     fn find_saved(&self, handle: StateHandle) -> Result<usize, Failure> {
         self.saved
             .iter()
-            .position(|s| std::ptr::eq(&**s, handle))
+            .position(|s| std::ptr::eq((&**s as *const SavedState<M>).cast::<()>(), handle))
             .ok_or_else(|| {
                 Failure::Error(format!(
                     "FMU state {handle:p} was not created by this instance (or was freed)"
@@ -599,9 +587,9 @@ impl Instance {
             })
     }
 
-    fn register(&mut self, s: SavedState) -> StateHandle {
+    fn register(&mut self, s: SavedState<M>) -> StateHandle {
         let b = Box::new(s);
-        let handle: StateHandle = &*b;
+        let handle: StateHandle = (&*b as *const SavedState<M>).cast();
         self.saved.push(b);
         handle
     }
@@ -626,20 +614,20 @@ impl Instance {
         self.restore(&s)
     }
 
-    fn restore(&mut self, s: &SavedState) -> Result<(), Failure> {
+    fn restore(&mut self, s: &SavedState<M>) -> Result<(), Failure> {
         match &s.simulator {
             Some((params, state)) => {
-                let reuse = matches!(&self.simulator, Some(sim) if sim.parameters() == params);
+                let reuse = matches!(&self.simulator, Some(sim) if M::parameters(sim) == params);
                 if !reuse {
-                    let sim = Simulator::new(self.model.clone(), *params, s.experiment.start_time)
-                        .map_err(|e| {
+                    let sim =
+                        M::build(&self.model, *params, s.experiment.start_time).map_err(|e| {
                             Failure::Error(format!("the saved state cannot be restored: {e}"))
                         })?;
-                    self.check_output_shape(sim.outputs())?;
+                    self.check_output_shape(M::outputs(&sim))?;
                     self.simulator = Some(sim);
                 }
                 let sim = self.simulator.as_mut().expect("just built");
-                sim.set_state(state).map_err(fail_sim)?;
+                M::set_state(sim, state).map_err(fail_sim)?;
             }
             None => self.simulator = None,
         }
@@ -676,7 +664,7 @@ impl Instance {
             bytes,
             &self.table,
             &self.model_hash,
-            self.state_shape,
+            &self.state_shape,
             &self.initial_outputs,
         )
         .map_err(|e| Failure::Error(e.to_string()))?;
@@ -964,7 +952,7 @@ mod tests {
         let mut a = initialised("other-a", None);
         let h = a.get_fmu_state(None).unwrap();
         let bytes = a.serialize_fmu_state(h).unwrap();
-        let mut other = Instance::new(
+        let mut other: Instance = Instance::new(
             neck_model_renamed(0, "renamed"),
             capturing_callbacks(),
             "other-b",

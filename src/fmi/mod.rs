@@ -1,6 +1,10 @@
 //! The FMI 2.0 Co-Simulation layer: the only unsafe code of the crate.
 //!
 //! * [`export`]: the 34 exported `fmi2*` functions (null checks, panic guard, state machine);
+//! * [`models`]: the models the library serves and `fmi2Instantiate`'s choice by GUID;
+//! * [`fmu_model`]: what a served model provides ([`FmuModel`]); [`neck`] (AviatorNeck, the
+//!   [`crate::sim::Simulator`]) and [`g_profile_source`] (GProfileSource, a +Gz profile);
+//! * [`component`]: an instance of any model as the exported functions see it;
 //! * [`instance`]: one instance: values, simulator, outputs, saved states;
 //! * [`state_machine`]: the allowed calls per state;
 //! * [`variables`]: the one variable table (value references, get/set, XML, GUID);
@@ -13,18 +17,25 @@
 //! freed in `fmi2FreeInstance`, so instances are independent in any thread and the library
 //! unloads cleanly.
 
+pub mod component;
 pub mod description;
 pub mod export;
+pub mod fmu_model;
 pub mod fmu_state;
+pub mod g_profile_source;
 pub mod instance;
 pub mod logging;
+pub mod models;
+pub mod neck;
 pub mod resources;
 pub mod state_machine;
 #[cfg(test)]
 pub(crate) mod test_support;
 pub mod variables;
 
-/// `modelIdentifier`: the name of the FMU and of its shared library.
+pub use fmu_model::FmuModel;
+
+/// `modelIdentifier` of AviatorNeck: the name of the FMU and of its shared library.
 pub const MODEL_IDENTIFIER: &str = "AviatorNeck";
 /// `DefaultExperiment` stop time (s).
 pub const DEFAULT_STOP_TIME: f64 = 10.0;
@@ -34,9 +45,9 @@ pub const DEFAULT_STEP_SIZE: f64 = 0.01;
 /// Everything the packager writes from one model: the variable table, modelDescription.xml and
 /// documentation/index.html.
 #[derive(Debug, Clone)]
-pub struct Description {
+pub struct Description<M: FmuModel = neck::AviatorNeck> {
     /// The variable table.
-    pub table: variables::VariableTable,
+    pub table: variables::VariableTable<M>,
     /// modelDescription.xml.
     pub model_description: String,
     /// documentation/index.html.
@@ -44,13 +55,21 @@ pub struct Description {
 }
 
 impl Description {
-    /// Builds the table and both documents for `model`, exactly as an instance built from
-    /// the same model file would see it.
+    /// Builds the table and both documents for the neck `model`, exactly as an instance built
+    /// from the same model file would see it.
     pub fn new(model: &crate::model::Model) -> Result<Self, instance::InstantiateError> {
-        let table = instance::table_for(model)?;
+        Description::of(model)
+    }
+}
+
+impl<M: FmuModel> Description<M> {
+    /// Builds the table and both documents of `M` with `data`.
+    pub fn of(data: &M::Data) -> Result<Self, instance::InstantiateError> {
+        let table = instance::table_of::<M>(data)?;
+        let name = M::data_name(data);
         Ok(Description {
-            model_description: description::model_description_xml(&table, &model.name),
-            documentation: description::documentation_html(&table, &model.name),
+            model_description: description::model_description_xml(&table, &name),
+            documentation: M::documentation(&table, &name),
             table,
         })
     }

@@ -10,6 +10,8 @@ use std::fmt::Write as _;
 
 use sha2::{Digest, Sha256};
 
+use super::fmu_model::FmuModel;
+use super::neck::AviatorNeck;
 use crate::dynamics::CouplingMode;
 use crate::fatigue::{FatigueModelKind, RestRuleKind};
 use crate::load_sharing::Criterion;
@@ -255,8 +257,8 @@ impl BooleanOutput {
 
 /// What a row is and how its value is read and written.
 #[derive(Debug, Clone, Copy)]
-pub enum Kind {
-    /// A fixed Real parameter, a field of [`Parameters`].
+pub enum Kind<M: FmuModel = AviatorNeck> {
+    /// A fixed Real parameter, a field of the model's parameters.
     RealParameter {
         /// Unit.
         unit: Unit,
@@ -265,22 +267,22 @@ pub enum Kind {
         /// Largest allowed value.
         max: f64,
         /// Reads the field.
-        get: fn(&Parameters) -> f64,
+        get: fn(&M::Parameters) -> f64,
         /// Writes the field (the value is already range-checked).
-        set: fn(&mut Parameters, f64),
+        set: fn(&mut M::Parameters, f64),
     },
-    /// A fixed Integer parameter coding an enum of [`Parameters`].
+    /// A fixed Integer parameter coding an enum of the model's parameters.
     IntegerParameter {
         /// Smallest code.
         min: i32,
         /// Largest code.
         max: i32,
         /// Reads the code.
-        get: fn(&Parameters) -> i32,
+        get: fn(&M::Parameters) -> i32,
         /// Writes the enum from its code; false if the code names no variant.
-        set: fn(&mut Parameters, i32) -> bool,
+        set: fn(&mut M::Parameters, i32) -> bool,
     },
-    /// A continuous Real input, a field of [`Inputs`].
+    /// A continuous Real input, a field of the model's inputs.
     RealInput {
         /// Unit.
         unit: Unit,
@@ -289,9 +291,9 @@ pub enum Kind {
         /// Largest allowed value.
         max: f64,
         /// Reads the field.
-        get: fn(&Inputs) -> f64,
+        get: fn(&M::Inputs) -> f64,
         /// Writes the field (the value is already range-checked).
-        set: fn(&mut Inputs, f64),
+        set: fn(&mut M::Inputs, f64),
     },
     /// A continuous Real output.
     RealOutput {
@@ -302,10 +304,10 @@ pub enum Kind {
         /// Physical upper bound, if any.
         max: Option<f64>,
         /// Where the value lives.
-        source: RealOutput,
+        source: M::RealSource,
     },
     /// A discrete Boolean output.
-    BooleanOutput(BooleanOutput),
+    BooleanOutput(M::BooleanSource),
 }
 
 /// FMI base type of a variable.
@@ -363,7 +365,7 @@ pub enum Start {
 
 /// One FMU variable.
 #[derive(Debug, Clone)]
-pub struct Variable {
+pub struct Variable<M: FmuModel = AviatorNeck> {
     /// Structured name (FMI 2.0 §2.2.9, `variableNamingConvention="structured"`).
     pub name: String,
     /// Value reference (= row index).
@@ -371,10 +373,10 @@ pub struct Variable {
     /// What it is, with its unit [in brackets].
     pub description: String,
     /// Kind, unit, range and accessors.
-    pub kind: Kind,
+    pub kind: Kind<M>,
 }
 
-impl Variable {
+impl<M: FmuModel> Variable<M> {
     /// Base type.
     pub fn base_type(&self) -> BaseType {
         match self.kind {
@@ -417,9 +419,11 @@ impl Variable {
     /// the XML and the binary cannot disagree). Outputs are calculated and have none.
     pub fn start(&self) -> Option<Start> {
         match self.kind {
-            Kind::RealParameter { get, .. } => Some(Start::Real(get(&Parameters::default()))),
-            Kind::IntegerParameter { get, .. } => Some(Start::Integer(get(&Parameters::default()))),
-            Kind::RealInput { get, .. } => Some(Start::Real(get(&Inputs::default()))),
+            Kind::RealParameter { get, .. } => Some(Start::Real(get(&M::Parameters::default()))),
+            Kind::IntegerParameter { get, .. } => {
+                Some(Start::Integer(get(&M::Parameters::default())))
+            }
+            Kind::RealInput { get, .. } => Some(Start::Real(get(&M::Inputs::default()))),
             Kind::RealOutput { .. } | Kind::BooleanOutput(_) => None,
         }
     }
@@ -470,8 +474,8 @@ pub enum TableError {
 
 /// The table of all variables, ordered parameters, inputs, outputs.
 #[derive(Debug, Clone)]
-pub struct VariableTable {
-    variables: Vec<Variable>,
+pub struct VariableTable<M: FmuModel = AviatorNeck> {
+    variables: Vec<Variable<M>>,
 }
 
 /// An identifier in FMI's structured-name grammar: a B-name as is, anything else as a Q-name
@@ -589,7 +593,7 @@ fn level_row(level_name: &str, load: LevelLoad, axis: usize, a: &str) -> (String
     }
 }
 
-impl VariableTable {
+impl VariableTable<AviatorNeck> {
     /// Builds the table for the model, parameters and controlled coordinates of `sim`.
     pub fn new(sim: &Simulator) -> Result<Self, TableError> {
         let mut rows: Vec<(String, String, Kind)> = Vec::new();
@@ -729,6 +733,13 @@ impl VariableTable {
             },
         );
 
+        VariableTable::from_rows(rows)
+    }
+}
+
+impl<M: FmuModel> VariableTable<M> {
+    /// The table of these rows (name, description, kind), their value references in order.
+    pub fn from_rows(rows: Vec<(String, String, Kind<M>)>) -> Result<Self, TableError> {
         let mut seen = std::collections::HashSet::new();
         for (name, _, _) in &rows {
             if !seen.insert(name.clone()) {
@@ -749,17 +760,17 @@ impl VariableTable {
     }
 
     /// Every variable, in value-reference order.
-    pub fn variables(&self) -> &[Variable] {
+    pub fn variables(&self) -> &[Variable<M>] {
         &self.variables
     }
 
     /// The variable with value reference `vr`.
-    pub fn get(&self, vr: u32) -> Option<&Variable> {
+    pub fn get(&self, vr: u32) -> Option<&Variable<M>> {
         self.variables.get(vr as usize)
     }
 
     /// The variable named `name`.
-    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+    pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
         self.variables.iter().find(|v| v.name == name)
     }
 

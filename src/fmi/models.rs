@@ -1,0 +1,105 @@
+//! The models this one shared library serves, and `fmi2Instantiate`'s choice among them by the
+//! GUID the host passes. Each FMU ships the same library renamed to its `modelIdentifier`
+//! (fmu-build `--model`); a model is served by implementing [`FmuModel`] and adding one line to
+//! [`MODELS`].
+
+use std::path::Path;
+
+use fmi_sys::fmi2::fmi2CallbackFunctions;
+
+use super::component::Component;
+use super::fmu_model::FmuModel;
+use super::g_profile_source::GProfileSource;
+use super::instance::Instance;
+use super::neck::AviatorNeck;
+
+/// What `fmi2Instantiate` was given, once checked.
+#[derive(Debug, Clone, Copy)]
+pub struct Request<'a> {
+    /// `fmuGUID`.
+    pub guid: &'a str,
+    /// The folder `fmuResourceLocation` names.
+    pub resource_dir: &'a Path,
+    /// The host's callbacks.
+    pub callbacks: fmi2CallbackFunctions,
+    /// `instanceName`.
+    pub instance_name: &'a str,
+    /// `loggingOn`.
+    pub logging_on: bool,
+}
+
+/// Why a model did not instantiate.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Refusal {
+    /// The GUID is not this model's, which is `ours`.
+    OtherGuid {
+        /// The model's GUID.
+        ours: String,
+        /// The full message.
+        message: String,
+    },
+    /// The model could not be instantiated.
+    Failed(String),
+}
+
+/// An instance of `M` if the request's GUID is `M`'s, else why not.
+pub type Instantiator = fn(&Request) -> Result<Box<dyn Component>, Refusal>;
+
+/// Every served model: those that need no resources first (cheap to try), the neck (the
+/// default, whose reasons a host with a wrong GUID sees) last.
+pub const MODELS: &[(&str, Instantiator)] = &[
+    (GProfileSource::IDENTIFIER, instantiate::<GProfileSource>),
+    (AviatorNeck::IDENTIFIER, instantiate::<AviatorNeck>),
+];
+
+/// An instance of `M` for `request`, if the GUID is `M`'s.
+pub fn instantiate<M: FmuModel>(request: &Request) -> Result<Box<dyn Component>, Refusal> {
+    let failed = |e: &dyn std::fmt::Display| Refusal::Failed(e.to_string());
+    let data = M::load(request.resource_dir).map_err(|e| failed(&e))?;
+    let inst = Instance::<M>::new(
+        data,
+        request.callbacks,
+        request.instance_name,
+        request.logging_on,
+    )
+    .map_err(|e| failed(&e))?;
+    if inst.guid() != request.guid {
+        return Err(Refusal::OtherGuid {
+            ours: inst.guid().to_string(),
+            message: format!(
+                "fmuGUID {} does not match this FMU's {} (modelDescription.xml and resources/ \
+                 come from different builds)",
+                request.guid,
+                inst.guid()
+            ),
+        });
+    }
+    Ok(Box::new(inst))
+}
+
+/// The instance of the model whose GUID the request names; if none, the last model's (the
+/// neck's) reason, naming the GUIDs of the others.
+pub fn instantiate_by_guid(request: &Request) -> Result<Box<dyn Component>, String> {
+    let mut others = Vec::new();
+    let mut last = String::new();
+    for (k, (identifier, instantiate)) in MODELS.iter().enumerate() {
+        match instantiate(request) {
+            Ok(component) => return Ok(component),
+            Err(refusal) if k + 1 == MODELS.len() => {
+                last = match refusal {
+                    Refusal::OtherGuid { message, .. } | Refusal::Failed(message) => message,
+                }
+            }
+            Err(Refusal::OtherGuid { ours, .. }) => others.push(format!("{identifier}'s {ours}")),
+            Err(Refusal::Failed(reason)) => others.push(format!("{identifier} ({reason})")),
+        }
+    }
+    if others.is_empty() {
+        Err(last)
+    } else {
+        Err(format!(
+            "{last}; nor is it the GUID of {}",
+            others.join(" or ")
+        ))
+    }
+}
