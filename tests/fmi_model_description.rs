@@ -1,10 +1,12 @@
-//! The committed modelDescription/AviatorNeck.xml is exactly what the code generates, it parses
+//! The committed modelDescription/AviatorNeck.xml (and GProfileSource.xml, the second model the
+//! library serves) is exactly what the code generates, it parses
 //! with the `fmi` crate's FMI 2.0 schema, and it obeys the spec rules no validator checks
 //! (docs/fmi.md §2.1 faults I, N, O, P): VRs unique per base type, no `initial` on inputs,
 //! InitialUnknowns in index order, dependencies only on Knowns.
 //!
 //! Regenerate the committed copy on purpose with
-//! `cargo run --release -p fmu-build -- --write-model-description`.
+//! `cargo run --release -p fmu-build -- --write-model-description` (add `--model g-profile`
+//! for GProfileSource.xml).
 
 mod fmi_support;
 
@@ -13,23 +15,52 @@ use std::str::FromStr;
 
 use fmi::fmi2::schema::{Causality, Fmi2ModelDescription};
 
-const COMMITTED: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/modelDescription/AviatorNeck.xml"
-);
+use aviator_neck::fmi::Description;
+use aviator_neck::fmi::g_profile_source::GProfileSource;
 
-fn committed() -> String {
-    std::fs::read_to_string(COMMITTED).unwrap_or_else(|e| {
+/// The committed modelDescription of the model `identifier`.
+fn committed_of(identifier: &str) -> String {
+    let path = format!(
+        "{}/modelDescription/{identifier}.xml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(&path).unwrap_or_else(|e| {
         panic!(
-            "{COMMITTED}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description`"
+            "{path}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description` (with `--model g-profile` for GProfileSource)"
         )
     })
 }
 
+fn committed() -> String {
+    committed_of("AviatorNeck")
+}
+
+/// Each served model: its identifier, the committed and the generated modelDescription.
+fn models() -> Vec<(&'static str, String, String)> {
+    vec![
+        (
+            "AviatorNeck",
+            committed(),
+            fmi_support::description().model_description,
+        ),
+        (
+            "GProfileSource",
+            committed_of("GProfileSource"),
+            Description::<GProfileSource>::of(&())
+                .unwrap()
+                .model_description,
+        ),
+    ]
+}
+
 #[test]
 fn committed_model_description_equals_the_generated_one_byte_for_byte() {
-    let generated = fmi_support::description().model_description;
-    let committed = committed();
+    for (identifier, committed, generated) in models() {
+        same_text(identifier, &committed, &generated);
+    }
+}
+
+fn same_text(identifier: &str, committed: &str, generated: &str) {
     if generated != committed {
         let line = generated
             .lines()
@@ -38,7 +69,7 @@ fn committed_model_description_equals_the_generated_one_byte_for_byte() {
             .map(|i| i + 1)
             .unwrap_or(generated.lines().count().min(committed.lines().count()) + 1);
         panic!(
-            "modelDescription/AviatorNeck.xml differs from what the code generates, first at line \
+            "modelDescription/{identifier}.xml differs from what the code generates, first at line \
              {line}:\n  committed: {:?}\n  generated: {:?}\nIf the change is intended, regenerate it \
              with `cargo run --release -p fmu-build -- --write-model-description` and commit it.",
             committed.lines().nth(line - 1),
@@ -49,11 +80,24 @@ fn committed_model_description_equals_the_generated_one_byte_for_byte() {
 
 #[test]
 fn committed_model_description_parses_and_obeys_the_unvalidated_rules() {
-    let xml = committed();
+    let mut guids = HashSet::new();
+    for (identifier, xml, _) in models() {
+        obeys_the_unvalidated_rules(identifier, &xml);
+        let md = Fmi2ModelDescription::from_str(&xml).unwrap();
+        assert!(
+            guids.insert(md.guid.clone()),
+            "{identifier}: GUID {} reused",
+            md.guid
+        );
+    }
+}
+
+fn obeys_the_unvalidated_rules(identifier: &str, xml: &str) {
+    let xml = xml.to_string();
     let md = Fmi2ModelDescription::from_str(&xml).expect("parses with fmi-schema");
     assert_eq!(md.fmi_version, "2.0");
     let cs = md.co_simulation.as_ref().expect("CoSimulation");
-    assert_eq!(cs.model_identifier, "AviatorNeck");
+    assert_eq!(cs.model_identifier, identifier);
     let vars = &md.model_variables.variables;
 
     // I: no two variables of one base type share a value reference (no accidental aliases).

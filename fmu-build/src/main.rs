@@ -1,29 +1,57 @@
-//! Packages aviator-neck as an FMI 2.0 Co-Simulation FMU.
+//! Packages aviator-neck's models as FMI 2.0 Co-Simulation FMUs, and assembles SSP archives.
 //!
 //! `cargo run --release -p fmu-build` builds the cdylib (`cargo build --release --lib`) and
 //! writes `target/fmu/AviatorNeck.fmu` with modelDescription.xml, binaries/linux64/AviatorNeck.so,
 //! resources/ (the neck model and its licence) and documentation/index.html, the two documents
 //! generated from the variable table of the packaged model.
 //!
+//! `--model g-profile` writes `target/fmu/GProfileSource.fmu` instead: the same library (it
+//! serves every model and picks one by the GUID at fmi2Instantiate) renamed to
+//! binaries/linux64/GProfileSource.so, with its own modelDescription and no resources.
+//!
 //! `cargo run -p fmu-build -- --write-model-description` regenerates the committed
-//! `modelDescription/AviatorNeck.xml` instead (the test `fmi_model_description` fails while the
-//! committed copy differs from what the code generates).
+//! `modelDescription/<modelIdentifier>.xml` of the chosen model instead (the test
+//! `fmi_model_description` fails while a committed copy differs from what the code generates).
+//!
+//! `--ssp examples/ssp/SystemStructure.ssd` assembles `target/ssp/<name>.ssp`: the SSD as
+//! `SystemStructure.ssd` and every FMU it names (`source="resources/X.fmu"`) from `target/fmu/`.
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use aviator_neck::fmi::{Description, MODEL_IDENTIFIER, resources};
+use aviator_neck::fmi::g_profile_source::GProfileSource;
+use aviator_neck::fmi::neck::AviatorNeck;
+use aviator_neck::fmi::{Description, FmuModel, resources};
 use aviator_neck::model::packaged::PackagedModel;
-use clap::Parser;
+use clap::{Parser, ValueEnum};
 use thiserror::Error;
 
+/// The models the library serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ModelChoice {
+    /// AviatorNeck: the fatigable neck (the default).
+    AviatorNeck,
+    /// GProfileSource: a +Gz profile as AviatorNeck's load_factor inputs.
+    GProfile,
+}
+
 #[derive(Debug, Parser)]
-#[command(about = "Packages aviator-neck as target/fmu/AviatorNeck.fmu (FMI 2.0 Co-Simulation)")]
+#[command(
+    about = "Packages aviator-neck as target/fmu/AviatorNeck.fmu (FMI 2.0 Co-Simulation), or \
+             another of its models (--model), or assembles an SSP archive (--ssp)"
+)]
 struct Args {
-    /// Only regenerate the committed modelDescription/AviatorNeck.xml.
+    /// Which model to package.
+    #[arg(long, value_enum, default_value = "aviator-neck")]
+    model: ModelChoice,
+    /// Only regenerate the committed modelDescription/<modelIdentifier>.xml of the model.
     #[arg(long)]
     write_model_description: bool,
+    /// Assemble target/ssp/<SSD file stem>.ssp from this SSD and the FMUs it names, taken from
+    /// target/fmu/ (package them first); nothing is built.
+    #[arg(long, value_name = "SSD")]
+    ssp: Option<PathBuf>,
     /// Model file to package (default: the HYOID 1.2 neck in the repository's data/); its
     /// folder must hold LICENSE-MIT-Use-Agreement.txt or the file given by --license.
     #[arg(long)]
@@ -101,7 +129,8 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, BuildError> {
     Ok(lib)
 }
 
-/// Writes the zip to `fmu` (through a temporary file, so a failed run leaves no half FMU).
+/// Writes the zip to `fmu` (through a temporary file, so a failed run leaves no half FMU or
+/// SSP).
 fn write_fmu(fmu: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), BuildError> {
     let fail = |reason: String| BuildError::Package {
         path: fmu.to_path_buf(),
@@ -109,7 +138,7 @@ fn write_fmu(fmu: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Build
     };
     let dir = fmu.parent().expect("fmu path has a folder");
     std::fs::create_dir_all(dir).map_err(|e| fail(format!("cannot create the folder: {e}")))?;
-    let tmp = fmu.with_extension("fmu.part");
+    let tmp = fmu.with_extension("part");
     let file = std::fs::File::create(&tmp).map_err(|e| fail(format!("cannot create: {e}")))?;
     let mut zip = zip::ZipWriter::new(file);
     for (name, bytes, mode) in entries {
@@ -127,79 +156,187 @@ fn write_fmu(fmu: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Build
     Ok(())
 }
 
-fn run(args: &Args) -> Result<(), BuildError> {
-    let root = repo_root();
+/// The cdylib to ship: built now, or the existing one with --no-build.
+fn library(root: &Path, args: &Args) -> Result<PathBuf, BuildError> {
+    if args.no_build {
+        Ok(target_dir(root).join("release/libaviator_neck.so"))
+    } else {
+        build_cdylib(root)
+    }
+}
+
+fn read(p: &Path) -> Result<Vec<u8>, BuildError> {
+    std::fs::read(p).map_err(|e| BuildError::Package {
+        path: p.to_path_buf(),
+        reason: format!("cannot read: {e}"),
+    })
+}
+
+/// Writes modelDescription/<identifier>.xml.
+fn write_model_description(root: &Path, identifier: &str, xml: &str) -> Result<(), BuildError> {
+    let path = root
+        .join("modelDescription")
+        .join(format!("{identifier}.xml"));
+    std::fs::create_dir_all(path.parent().expect("has a folder"))
+        .and_then(|()| std::fs::write(&path, xml))
+        .map_err(|e| BuildError::Package {
+            path: path.clone(),
+            reason: e.to_string(),
+        })?;
+    println!("fmu-build: wrote {}", path.display());
+    Ok(())
+}
+
+/// The FMU of model `M`: its modelDescription, the library under its identifier, `resources`
+/// and its documentation.
+fn package<M: FmuModel>(
+    root: &Path,
+    args: &Args,
+    description: Description<M>,
+    resources: Vec<(String, Vec<u8>, u32)>,
+) -> Result<(), BuildError> {
+    let id = M::IDENTIFIER;
+    if args.write_model_description {
+        return write_model_description(root, id, &description.model_description);
+    }
+    let lib = library(root, args)?;
+    let mut entries = vec![
+        (
+            "modelDescription.xml".to_string(),
+            description.model_description.into_bytes(),
+            0o644,
+        ),
+        (format!("binaries/linux64/{id}.so"), read(&lib)?, 0o755),
+    ];
+    entries.extend(resources);
+    entries.push((
+        "documentation/index.html".to_string(),
+        description.documentation.into_bytes(),
+        0o644,
+    ));
+    let fmu = target_dir(root).join("fmu").join(format!("{id}.fmu"));
+    write_fmu(&fmu, &entries)?;
+    println!(
+        "fmu-build: wrote {} ({} variables, GUID {})",
+        fmu.display(),
+        description.table.variables().len(),
+        description.table.guid(),
+    );
+    Ok(())
+}
+
+fn run_neck(root: &Path, args: &Args) -> Result<(), BuildError> {
     let (osim, license) = model_files(args)?;
     let model =
         resources::read_model_file(&osim).map_err(|e| BuildError::Describe(e.to_string()))?;
-    let description = Description::new(&model).map_err(|e| BuildError::Describe(e.to_string()))?;
-
-    if args.write_model_description {
-        let path = root
-            .join("modelDescription")
-            .join(format!("{MODEL_IDENTIFIER}.xml"));
-        std::fs::create_dir_all(path.parent().expect("has a folder"))
-            .and_then(|()| std::fs::write(&path, &description.model_description))
-            .map_err(|e| BuildError::Package {
-                path: path.clone(),
-                reason: e.to_string(),
-            })?;
-        println!("fmu-build: wrote {}", path.display());
-        return Ok(());
-    }
-
-    let lib = if args.no_build {
-        target_dir(&root).join("release/libaviator_neck.so")
-    } else {
-        build_cdylib(&root)?
-    };
-    let read = |p: &Path| {
-        std::fs::read(p).map_err(|e| BuildError::Package {
-            path: p.to_path_buf(),
-            reason: format!("cannot read: {e}"),
-        })
-    };
+    let description =
+        Description::<AviatorNeck>::of(&model).map_err(|e| BuildError::Describe(e.to_string()))?;
     let name_of = |p: &Path| {
         p.file_name()
             .expect("a file")
             .to_string_lossy()
             .into_owned()
     };
-    let entries = vec![
-        (
-            "modelDescription.xml".to_string(),
-            description.model_description.into_bytes(),
-            0o644,
-        ),
-        (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-            read(&lib)?,
-            0o755,
-        ),
+    let files = vec![
         (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
         (
             format!("resources/{}", name_of(&license)),
             read(&license)?,
             0o644,
         ),
-        (
-            "documentation/index.html".to_string(),
-            description.documentation.into_bytes(),
-            0o644,
-        ),
     ];
-    let fmu = target_dir(&root)
-        .join("fmu")
-        .join(format!("{MODEL_IDENTIFIER}.fmu"));
-    write_fmu(&fmu, &entries)?;
+    package(root, args, description, files)?;
+    if !args.write_model_description {
+        println!("fmu-build: neck model {}", model.name);
+    }
+    Ok(())
+}
+
+fn run_g_profile(root: &Path, args: &Args) -> Result<(), BuildError> {
+    if args.osim.is_some() || args.license.is_some() {
+        return Err(BuildError::Data(
+            "--osim and --license apply to --model aviator-neck only".into(),
+        ));
+    }
+    let description =
+        Description::<GProfileSource>::of(&()).map_err(|e| BuildError::Describe(e.to_string()))?;
+    package(root, args, description, Vec::new())
+}
+
+/// The FMUs an SSD names: every `source="resources/<file>.fmu"` attribute, each once.
+fn ssd_fmu_sources(ssd: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    let mut rest = ssd;
+    while let Some(at) = rest.find("source=\"") {
+        rest = &rest[at + 8..];
+        let Some(end) = rest.find('"') else { break };
+        let source = &rest[..end];
+        if source.ends_with(".fmu") && !found.iter().any(|f| f == source) {
+            found.push(source.to_string());
+        }
+        rest = &rest[end..];
+    }
+    found
+}
+
+/// target/ssp/<stem>.ssp: the SSD as SystemStructure.ssd and the FMUs it names.
+fn run_ssp(root: &Path, ssd_path: &Path) -> Result<(), BuildError> {
+    let ssd = std::fs::read_to_string(ssd_path).map_err(|e| BuildError::Package {
+        path: ssd_path.to_path_buf(),
+        reason: format!("cannot read: {e}"),
+    })?;
+    let mut entries = vec![(
+        "SystemStructure.ssd".to_string(),
+        ssd.clone().into_bytes(),
+        0o644,
+    )];
+    let sources = ssd_fmu_sources(&ssd);
+    if sources.is_empty() {
+        return Err(BuildError::Data(format!(
+            "{} names no FMU (no source=\"resources/<name>.fmu\")",
+            ssd_path.display()
+        )));
+    }
+    for source in &sources {
+        let Some(file) = source.strip_prefix("resources/") else {
+            return Err(BuildError::Data(format!(
+                "{}: source=\"{source}\" is not under resources/",
+                ssd_path.display()
+            )));
+        };
+        let fmu = target_dir(root).join("fmu").join(file);
+        if !fmu.is_file() {
+            return Err(BuildError::Data(format!(
+                "{} does not exist: package it first (cargo run --release -p fmu-build, with \
+                 --model g-profile for GProfileSource.fmu)",
+                fmu.display()
+            )));
+        }
+        entries.push((source.clone(), read(&fmu)?, 0o644));
+    }
+    let stem = ssd_path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "system".into());
+    let ssp = target_dir(root).join("ssp").join(format!("{stem}.ssp"));
+    write_fmu(&ssp, &entries)?;
     println!(
-        "fmu-build: wrote {} ({} variables, GUID {}, model {})",
-        fmu.display(),
-        description.table.variables().len(),
-        description.table.guid(),
-        model.name
+        "fmu-build: wrote {} (SystemStructure.ssd and {})",
+        ssp.display(),
+        sources.join(", ")
     );
     Ok(())
+}
+
+fn run(args: &Args) -> Result<(), BuildError> {
+    let root = repo_root();
+    if let Some(ssd) = &args.ssp {
+        return run_ssp(&root, ssd);
+    }
+    match args.model {
+        ModelChoice::AviatorNeck => run_neck(&root, args),
+        ModelChoice::GProfile => run_g_profile(&root, args),
+    }
 }
 
 fn main() -> ExitCode {

@@ -103,3 +103,44 @@ pub fn instantiate_by_guid(request: &Request) -> Result<Box<dyn Component>, Stri
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::instance::{table_for, table_of};
+    use crate::fmi::test_support::{capturing_callbacks, neck_model, neck_model_file};
+
+    fn request<'a>(guid: &'a str, dir: &'a Path) -> Request<'a> {
+        Request {
+            guid,
+            resource_dir: dir,
+            callbacks: capturing_callbacks(),
+            instance_name: "by-guid",
+            logging_on: true,
+        }
+    }
+
+    #[test]
+    fn the_guid_picks_the_model_and_a_wrong_one_names_every_model() {
+        let neck_dir = neck_model_file().parent().unwrap().to_path_buf();
+        let empty = tempfile::tempdir().unwrap();
+        let profile = table_of::<GProfileSource>(&()).unwrap().guid();
+        let neck = table_for(&neck_model()).unwrap().guid();
+        // The profile needs no resources; the neck finds its model file.
+        let mut c = instantiate_by_guid(&request(&profile, empty.path())).unwrap();
+        assert_eq!(c.guid(), profile);
+        assert!(c.as_any().is::<Instance<GProfileSource>>());
+        let mut c = instantiate_by_guid(&request(&neck, &neck_dir)).unwrap();
+        assert_eq!(c.guid(), neck);
+        assert!(c.as_any().is::<Instance<AviatorNeck>>());
+        let m = instantiate_by_guid(&request("{wrong}", &neck_dir))
+            .err()
+            .expect("refused");
+        assert!(
+            m.contains(&format!(
+                "fmuGUID {{wrong}} does not match this FMU's {neck}"
+            )) && m.contains(&format!("GProfileSource's {profile}")),
+            "{m}"
+        );
+    }
+}
