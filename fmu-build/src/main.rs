@@ -13,7 +13,8 @@
 //! `modelDescription/<modelIdentifier>.xml` of the chosen model instead (the test
 //! `fmi_model_description` fails while a committed copy differs from what the code generates).
 //!
-//! `--ssp examples/ssp/SystemStructure.ssd` assembles `target/ssp/<name>.ssp`: the SSD as
+//! `--ssp examples/ssp/SystemStructure.ssd` assembles `target/ssp/<name>.ssp` (the name of the
+//! SSD's root element): the SSD as
 //! `SystemStructure.ssd` and every FMU it names (`source="resources/X.fmu"`) from `target/fmu/`.
 
 use std::io::Write as _;
@@ -48,8 +49,8 @@ struct Args {
     /// Only regenerate the committed modelDescription/<modelIdentifier>.xml of the model.
     #[arg(long)]
     write_model_description: bool,
-    /// Assemble target/ssp/<SSD file stem>.ssp from this SSD and the FMUs it names, taken from
-    /// target/fmu/ (package them first); nothing is built.
+    /// Assemble target/ssp/<name>.ssp (the name of the SSD's root element) from this SSD and
+    /// the FMUs it names, taken from target/fmu/ (package them first); nothing is built.
     #[arg(long, value_name = "SSD")]
     ssp: Option<PathBuf>,
     /// Model file to package (default: the HYOID 1.2 neck in the repository's data/); its
@@ -279,7 +280,16 @@ fn ssd_fmu_sources(ssd: &str) -> Vec<String> {
     found
 }
 
-/// target/ssp/<stem>.ssp: the SSD as SystemStructure.ssd and the FMUs it names.
+/// The `name` attribute of the SSD's root element.
+fn ssd_name(ssd: &str) -> Option<&str> {
+    let root = &ssd[ssd.find("<ssd:SystemStructureDescription")?..];
+    let root = &root[..root.find('>')?];
+    let at = root.find(" name=\"")? + 7;
+    let end = root[at..].find('"')?;
+    Some(&root[at..at + end])
+}
+
+/// target/ssp/<name>.ssp: the SSD as SystemStructure.ssd and the FMUs it names.
 fn run_ssp(root: &Path, ssd_path: &Path) -> Result<(), BuildError> {
     let ssd = std::fs::read_to_string(ssd_path).map_err(|e| BuildError::Package {
         path: ssd_path.to_path_buf(),
@@ -314,11 +324,13 @@ fn run_ssp(root: &Path, ssd_path: &Path) -> Result<(), BuildError> {
         }
         entries.push((source.clone(), read(&fmu)?, 0o644));
     }
-    let stem = ssd_path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "system".into());
-    let ssp = target_dir(root).join("ssp").join(format!("{stem}.ssp"));
+    let name = ssd_name(&ssd).ok_or_else(|| {
+        BuildError::Data(format!(
+            "{}: no name attribute on ssd:SystemStructureDescription",
+            ssd_path.display()
+        ))
+    })?;
+    let ssp = target_dir(root).join("ssp").join(format!("{name}.ssp"));
     write_fmu(&ssp, &entries)?;
     println!(
         "fmu-build: wrote {} (SystemStructure.ssd and {})",

@@ -304,6 +304,25 @@ variable_reference=&hellip;, value=&hellip;)</code>, an observer
 (<code>CosimObserver.create_last_value()</code>), then <code>simulate_until(target_time=&hellip;)</code>;
 the repository's <code>tests/python/test_libcosim.py</code> requires the same outputs as fmpy to
 the last bit.</p>
+<p><b>SSP, a system of FMUs</b> (fmpy, libcosimpy, ecospy): the repository's
+<code>examples/ssp/SystemStructure.ssd</code> connects <code>GProfileSource.fmu</code> (a +Gz
+profile from the same library, its <code>load_factor.*</code> outputs in this FMU's input
+convention) to this FMU and binds <code>profile</code> = 1 (the idealized ACM) and
+<code>posture_preset</code> = 1; <code>cargo run --release -p fmu-build -- --model g-profile</code>
+and <code>-- --ssp examples/ssp/SystemStructure.ssd</code> assemble
+<code>target/ssp/NeckUnderGz.ssp</code>. Ecos applies the SSD's parameter sets by name:</p>
+<pre>from ecospy import EcosSimulation
+sim = EcosSimulation(ssp_path=ssp, step_size=0.01)
+sim.init(parameter_set="initialValues")
+sim.step(600)
+compression = sim.get_real("neck::level.C7_T1.reaction.force.y")
+sim.terminate(); sim.free()</pre>
+<p>libcosimpy: <code>CosimExecution.from_ssp_file(ssp_path=ssp, step_size=10_000_000)</code>
+(nanoseconds; it applies the bindings itself). fmpy: <code>fmpy.ssp.simulation.simulate_ssp</code>
+applies only the <code>parameter_set</code> it is given (not the SSD's bindings) and starts every
+connection at 0.0, so the neck's first step sees 0 g; <code>examples/ssp_system.py</code> runs all
+three hosts (fmpy through the pieces of <code>fmpy.ssp</code>, passing the initial outputs on
+first) and <code>tests/python/test_ssp.py</code> requires them to agree to the last bit.</p>
 <p><b>Time and bad values:</b> a communication point within half an internal step of the FMU's
 time is taken with fmi2Warning; one doStep takes at most 10<sup>6</sup> internal steps; an input
 out of range is refused (or clamped with fmi2Warning when <code>input_range</code> = 1).</p>
