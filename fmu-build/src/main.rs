@@ -46,10 +46,10 @@ struct Args {
     /// Which model to package.
     #[arg(long, value_enum, default_value = "aviator-neck")]
     model: ModelChoice,
-    /// Only regenerate the committed modelDescription/<modelIdentifier>.xml of the model.
+    /// Only regenerate the committed `modelDescription/<modelIdentifier>.xml` of the model.
     #[arg(long)]
     write_model_description: bool,
-    /// Assemble target/ssp/<name>.ssp (the name of the SSD's root element) from this SSD and
+    /// Assemble `target/ssp/<name>.ssp` (the name of the SSD's root element) from this SSD and
     /// the FMUs it names, taken from target/fmu/ (package them first); nothing is built.
     #[arg(long, value_name = "SSD")]
     ssp: Option<PathBuf>,
@@ -173,7 +173,7 @@ fn read(p: &Path) -> Result<Vec<u8>, BuildError> {
     })
 }
 
-/// Writes modelDescription/<identifier>.xml.
+/// Writes `modelDescription/<identifier>.xml`.
 fn write_model_description(root: &Path, identifier: &str, xml: &str) -> Result<(), BuildError> {
     let path = root
         .join("modelDescription")
@@ -289,7 +289,7 @@ fn ssd_name(ssd: &str) -> Option<&str> {
     Some(&root[at..at + end])
 }
 
-/// target/ssp/<name>.ssp: the SSD as SystemStructure.ssd and the FMUs it names.
+/// `target/ssp/<name>.ssp`: the SSD as SystemStructure.ssd and the FMUs it names.
 fn run_ssp(root: &Path, ssd_path: &Path) -> Result<(), BuildError> {
     let ssd = std::fs::read_to_string(ssd_path).map_err(|e| BuildError::Package {
         path: ssd_path.to_path_buf(),

@@ -1,4 +1,5 @@
-//! One FMU instance: the state machine's phase, the values the host set, the [`Simulator`]
+//! One FMU instance of a model `M` ([`FmuModel`]): the state machine's phase, the values the
+//! host set, the model's engine (for the neck the [`crate::sim::Simulator`])
 //! (built at `fmi2ExitInitializationMode`), the outputs of the last completed step and the
 //! saved FMU states. Safe Rust only; `export.rs` turns C arguments into the slices used here.
 
