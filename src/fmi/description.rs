@@ -5,9 +5,10 @@
 
 use std::fmt::Write as _;
 
+use super::MODEL_IDENTIFIER;
+use super::fmu_model::FmuModel;
 use super::logging::Category;
 use super::variables::{BaseType, Causality, Start, Unit, Variable, VariableTable};
-use super::{DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_IDENTIFIER};
 
 /// Escapes text for an XML attribute value or element content.
 pub fn xml_escape(s: &str) -> String {
@@ -38,7 +39,7 @@ pub fn xml_double(v: f64) -> String {
     format!("{v:?}")
 }
 
-fn start_attr(v: &Variable) -> String {
+fn start_attr<M: FmuModel>(v: &Variable<M>) -> String {
     match v.start() {
         Some(Start::Real(x)) => format!(" start=\"{}\"", xml_double(x)),
         Some(Start::Integer(i)) => format!(" start=\"{i}\""),
@@ -46,7 +47,7 @@ fn start_attr(v: &Variable) -> String {
     }
 }
 
-fn bounds_attr(v: &Variable) -> String {
+fn bounds_attr<M: FmuModel>(v: &Variable<M>) -> String {
     let mut s = String::new();
     let fmt = |x: f64| match v.base_type() {
         BaseType::Integer => format!("{}", x as i64),
@@ -61,31 +62,25 @@ fn bounds_attr(v: &Variable) -> String {
     s
 }
 
-/// The modelDescription.xml of the model `model_name` with this table.
-pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String {
+/// The modelDescription.xml of `M` with this table, its data named `model_name`.
+pub fn model_description_xml<M: FmuModel>(table: &VariableTable<M>, model_name: &str) -> String {
     let mut x = String::new();
     let version = env!("CARGO_PKG_VERSION");
+    let identifier = M::IDENTIFIER;
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_IDENTIFIER}\"\n  \
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{identifier}\"\n  \
          guid=\"{}\"\n  description=\"{}\"\n  version=\"{version}\"\n  license=\"{}\"\n  \
          generationTool=\"aviator-neck {version}\"\n  variableNamingConvention=\"structured\"\n  \
          numberOfEventIndicators=\"0\">",
         table.guid(),
-        xml_escape(&format!(
-            "Fatigable neck musculoskeletal model of a fighter pilot (neck model: {model_name}): \
-             cervical joint loads, muscle forces, activations and fatigue under aircraft load \
-             factor"
-        )),
-        xml_escape(
-            "Code: MIT OR Apache-2.0. Model data in resources/: MIT Use Agreement \
-             (Mortensen, Vasavada and Merryweather 2018), see resources/LICENSE-MIT-Use-Agreement.txt"
-        ),
+        xml_escape(&M::description(model_name)),
+        xml_escape(M::LICENSE),
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
+        "  <CoSimulation\n    modelIdentifier=\"{identifier}\"\n    \
          needsExecutionTool=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    \
          canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    \
          canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
@@ -132,8 +127,8 @@ pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String 
     let _ = writeln!(
         x,
         "  <DefaultExperiment startTime=\"0.0\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        xml_double(DEFAULT_STOP_TIME),
-        xml_double(DEFAULT_STEP_SIZE)
+        xml_double(M::DEFAULT_STOP_TIME),
+        xml_double(M::DEFAULT_STEP_SIZE)
     );
 
     x.push_str("  <ModelVariables>\n");
@@ -169,7 +164,7 @@ pub fn model_description_xml(table: &VariableTable, model_name: &str) -> String 
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    let outputs: Vec<&Variable> = table
+    let outputs: Vec<&Variable<M>> = table
         .variables()
         .iter()
         .filter(|v| v.causality() == Causality::Output)
@@ -309,6 +304,25 @@ variable_reference=&hellip;, value=&hellip;)</code>, an observer
 (<code>CosimObserver.create_last_value()</code>), then <code>simulate_until(target_time=&hellip;)</code>;
 the repository's <code>tests/python/test_libcosim.py</code> requires the same outputs as fmpy to
 the last bit.</p>
+<p><b>SSP, a system of FMUs</b> (fmpy, libcosimpy, ecospy): the repository's
+<code>examples/ssp/SystemStructure.ssd</code> connects <code>GProfileSource.fmu</code> (a +Gz
+profile from the same library, its <code>load_factor.*</code> outputs in this FMU's input
+convention) to this FMU and binds <code>profile</code> = 1 (the idealized ACM) and
+<code>posture_preset</code> = 1; <code>cargo run --release -p fmu-build -- --model g-profile</code>
+and <code>-- --ssp examples/ssp/SystemStructure.ssd</code> assemble
+<code>target/ssp/NeckUnderGz.ssp</code>. Ecos applies the SSD's parameter sets by name:</p>
+<pre>from ecospy import EcosSimulation
+sim = EcosSimulation(ssp_path=ssp, step_size=0.01)
+sim.init(parameter_set="initialValues")
+sim.step(600)
+compression = sim.get_real("neck::level.C7_T1.reaction.force.y")
+sim.terminate(); sim.free()</pre>
+<p>libcosimpy: <code>CosimExecution.from_ssp_file(ssp_path=ssp, step_size=10_000_000)</code>
+(nanoseconds; it applies the bindings itself). fmpy: <code>fmpy.ssp.simulation.simulate_ssp</code>
+applies only the <code>parameter_set</code> it is given (not the SSD's bindings) and starts every
+connection at 0.0, so the neck's first step sees 0 g; <code>examples/ssp_system.py</code> runs all
+three hosts (fmpy through the pieces of <code>fmpy.ssp</code>, passing the initial outputs on
+first) and <code>tests/python/test_ssp.py</code> requires them to agree to the last bit.</p>
 <p><b>Time and bad values:</b> a communication point within half an internal step of the FMU's
 time is taken with fmi2Warning; one doStep takes at most 10<sup>6</sup> internal steps; an input
 out of range is refused (or clamped with fmi2Warning when <code>input_range</code> = 1).</p>
@@ -343,26 +357,7 @@ springs stop it beyond each coordinate's range.</li>
         guid = table.guid(),
         model = html_escape(model_name),
     );
-    for v in table.variables() {
-        let num = |x: Option<f64>| x.map(|x| format!("{x}")).unwrap_or_default();
-        let start = match v.start() {
-            Some(Start::Real(x)) => format!("{x}"),
-            Some(Start::Integer(i)) => format!("{i}"),
-            None => String::new(),
-        };
-        let _ = writeln!(
-            h,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            html_escape(&v.name),
-            v.causality().name(),
-            v.base_type().name(),
-            v.unit().map(Unit::name).unwrap_or(""),
-            num(v.min()),
-            num(v.max()),
-            start,
-            html_escape(&v.description)
-        );
-    }
+    h.push_str(&variable_rows_html(table));
     h.push_str(
         r#"</table>
 
@@ -385,6 +380,32 @@ moment-generating capacity of human neck muscles. Spine 23(4):412&ndash;422.</li
 </html>
 "#,
     );
+    h
+}
+
+/// One `<tr>` per variable: name, causality, type, unit, min, max, start, description.
+pub fn variable_rows_html<M: FmuModel>(table: &VariableTable<M>) -> String {
+    let mut h = String::new();
+    for v in table.variables() {
+        let num = |x: Option<f64>| x.map(|x| format!("{x}")).unwrap_or_default();
+        let start = match v.start() {
+            Some(Start::Real(x)) => format!("{x}"),
+            Some(Start::Integer(i)) => format!("{i}"),
+            None => String::new(),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            html_escape(&v.name),
+            v.causality().name(),
+            v.base_type().name(),
+            v.unit().map(Unit::name).unwrap_or(""),
+            num(v.min()),
+            num(v.max()),
+            start,
+            html_escape(&v.description)
+        );
+    }
     h
 }
 
