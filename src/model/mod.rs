@@ -37,6 +37,8 @@ pub struct Model {
     pub muscles: Vec<Muscle>,
     /// Passive joint springs/dampers (OpenSim `BushingForce`).
     pub bushings: Vec<Bushing>,
+    /// Wrapping surfaces and the muscle paths that wrap over them (empty for the neck).
+    pub wrapping: Wrapping,
     /// Gravity in the ground frame (m/s²) (as in the file; the simulator replaces it by the
     /// aircraft's specific force).
     pub gravity: Vector3<f64>,
@@ -221,6 +223,107 @@ pub enum PathPointKind {
         /// The coordinate each component depends on.
         coordinates: [CoordinateIndex; 3],
     },
+}
+
+/// The wrapping surfaces of a model and which muscle paths wrap over them.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Wrapping {
+    /// Every wrap object of the file (OpenSim `WrapObjectSet` entries), active or not.
+    pub surfaces: Vec<WrapSurface>,
+    /// Every `PathWrap`, grouped by muscle in muscle order, each muscle's in the order of its
+    /// `PathWrapSet` (the order OpenSim wraps them in).
+    pub path_wraps: Vec<PathWrap>,
+}
+
+impl Wrapping {
+    /// Whether no path wraps.
+    pub fn is_empty(&self) -> bool {
+        self.path_wraps.is_empty()
+    }
+
+    /// The path wraps of muscle `m`, in their `PathWrapSet` order.
+    pub fn of_muscle(&self, m: usize) -> impl Iterator<Item = &PathWrap> {
+        self.path_wraps.iter().filter(move |w| w.muscle == m)
+    }
+}
+
+/// A wrap object fixed to a body (OpenSim `WrapCylinder`, `WrapSphere`, `WrapEllipsoid`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrapSurface {
+    /// Wrap object name.
+    pub name: String,
+    /// Body it is fixed to.
+    pub body: BodyIndex,
+    /// Pose of the surface's own frame in the body frame (`translation`, body-fixed x-y-z
+    /// `xyz_body_rotation`).
+    pub x_body_surface: Isometry3<f64>,
+    /// Shape and size.
+    pub shape: WrapShape,
+    /// The half-space the path must wrap in, if any (OpenSim `quadrant`).
+    pub quadrant: Quadrant,
+    /// Whether OpenSim considers it (`active`); an inactive surface is never wrapped over.
+    pub active: bool,
+}
+
+/// The geometry of a wrap object, in its own frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WrapShape {
+    /// Circular cylinder along the frame's z axis, centred on the origin: radius and length (m).
+    Cylinder {
+        /// Radius (m).
+        radius: f64,
+        /// Length along z (m).
+        length: f64,
+    },
+    /// Sphere about the origin (m).
+    Sphere {
+        /// Radius (m).
+        radius: f64,
+    },
+    /// Ellipsoid about the origin with semi-axes along x, y, z (m).
+    Ellipsoid {
+        /// Semi-axes (m).
+        radii: Vector3<f64>,
+    },
+}
+
+/// OpenSim's `quadrant` of a wrap object: `all`, or one signed axis of the surface frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Quadrant {
+    /// 0, 1 or 2 for x, y, z (unused for `all`).
+    pub axis: usize,
+    /// +1 or −1 for the wrapped half, 0 for all quadrants.
+    pub sign: i32,
+}
+
+impl Quadrant {
+    /// Every side (`all`, OpenSim's default).
+    pub const ALL: Quadrant = Quadrant { axis: 0, sign: 0 };
+}
+
+/// How the ellipsoid's wrapping plane is found (OpenSim `PathWrap::method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WrapMethod {
+    /// `hybrid` (the default): Frans' axial technique blended with the fan technique.
+    Hybrid,
+    /// `midpoint`: the plane through the closest surface point to the chord's midpoint.
+    Midpoint,
+}
+
+/// One entry of a muscle's `PathWrapSet`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathWrap {
+    /// Name of the `PathWrap`.
+    pub name: String,
+    /// The muscle whose path wraps.
+    pub muscle: usize,
+    /// Index into [`Wrapping::surfaces`].
+    pub surface: usize,
+    /// Ellipsoid plane method.
+    pub method: WrapMethod,
+    /// First and last path point (1-based, into the muscle's path) between which the path may
+    /// wrap; a value below 1 means the first (or last) point (OpenSim `range`, default −1 −1).
+    pub range: [i32; 2],
 }
 
 /// `BushingForce` between two bodies (the neck's passive intervertebral stiffness).

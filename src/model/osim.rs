@@ -51,6 +51,7 @@ mod forces;
 mod frames;
 mod functions;
 mod joints;
+mod wrap;
 mod xml;
 
 use std::fmt;
@@ -231,7 +232,7 @@ mod reason {
     pub const GROUP: &str = "object group (naming only)";
     pub const NO_FORCE: &str = "appliesForce is false: applies no force";
     pub const NOT_ENFORCED: &str = "isEnforced is false: no constraint";
-    pub const INACTIVE_WRAP: &str = "wrap object not active";
+    pub const INACTIVE_WRAP: &str = "PathWrap not active";
     pub const WRAP_IGNORED: &str = "wrapping ignored (ReadOptions::ignore_wrapping)";
     pub const MUSCLE_UNUSED: &str =
         "muscle property unused by the rigid-tendon model (curve shape, tendon, initial state)";
@@ -283,6 +284,7 @@ pub fn read_osim_str_with(
     let mut ctx = Ctx {
         options: *options,
         report: ReadReport::default(),
+        surfaces: Vec::new(),
     };
     let root = El::new(doc.root_element(), &src);
     let model_el = document_model(root)?;
@@ -294,6 +296,8 @@ pub fn read_osim_str_with(
 struct Ctx {
     options: ReadOptions,
     report: ReadReport,
+    /// Wrap objects read so far, with the name of the body they are on.
+    surfaces: Vec<wrap::RawSurface>,
 }
 
 impl Ctx {
@@ -421,10 +425,16 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         Some(c) => joints::read_constraints(c, &tree, ctx)?,
         None => Vec::new(),
     };
-    let (muscles, bushings) = match s.forces {
+    let (muscles, bushings, path_wraps) = match s.forces {
         Some(f) => forces::read_forces(f, &frames, &tree, ctx)?,
-        None => (Vec::new(), Vec::new()),
+        None => (Vec::new(), Vec::new(), Vec::new()),
     };
+    let wrapping = wrap::resolve(
+        std::mem::take(&mut ctx.surfaces),
+        path_wraps,
+        &tree,
+        model_el,
+    )?;
     Ok(Model {
         name: model_el.name().to_string(),
         bodies: tree.bodies,
@@ -433,6 +443,7 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         couplers,
         muscles,
         bushings,
+        wrapping,
         gravity: s.gravity.unwrap_or(Vector3::new(0.0, -9.80665, 0.0)),
     })
 }
@@ -499,13 +510,34 @@ fn skip_groups(groups: El, ctx: &mut Ctx) -> Result<(), OsimError> {
     Ok(())
 }
 
-/// A `WrapObjectSet`: empty, or its surfaces skipped under [`ReadOptions::ignore_wrapping`].
-fn wrap_object_set(set: El, ctx: &mut Ctx) -> Result<(), OsimError> {
+/// A `WrapObjectSet` of the body (or ground) `owner`, or of an offset frame (`None`): its
+/// surfaces are read into the context, skipped if wrapping is ignored.
+fn wrap_object_set(set: El, ctx: &mut Ctx, owner: Option<&str>) -> Result<(), OsimError> {
     for c in set.children() {
         match c.tag() {
             "objects" => {
                 for w in c.children() {
-                    wrap_entry(w, ctx, "wrapping surfaces")?;
+                    if ctx.options.ignore_wrapping {
+                        ctx.skip(w, reason::WRAP_IGNORED);
+                        continue;
+                    }
+                    let Some(owner) = owner else {
+                        return Err(w.unsupported(
+                            "wrap objects on an offset frame are not supported (put them on \
+                             the body); ReadOptions::ignore_wrapping reads the model without \
+                             wrapping",
+                        ));
+                    };
+                    let surface = wrap::read_surface(w, ctx)?;
+                    if ctx.surfaces.iter().any(|s| s.name == surface.name) {
+                        return Err(w.invalid("a second wrap object with this name"));
+                    }
+                    ctx.surfaces.push(wrap::RawSurface {
+                        name: surface.name,
+                        owner: owner.to_string(),
+                        line: w.line(),
+                        surface: surface.surface,
+                    });
                 }
             }
             "groups" => skip_groups(c, ctx)?,
@@ -513,24 +545,4 @@ fn wrap_object_set(set: El, ctx: &mut Ctx) -> Result<(), OsimError> {
         }
     }
     Ok(())
-}
-
-/// One wrapping surface or `PathWrap`: skipped if inactive or if wrapping is ignored, else
-/// an error.
-fn wrap_entry(w: El, ctx: &mut Ctx, what: &str) -> Result<(), OsimError> {
-    if let Some(active) = w.child("active")
-        && !active.bool()?
-    {
-        ctx.skip(w, reason::INACTIVE_WRAP);
-        return Ok(());
-    }
-    if ctx.options.ignore_wrapping {
-        ctx.skip(w, reason::WRAP_IGNORED);
-        Ok(())
-    } else {
-        Err(w.unsupported(format!(
-            "{what} are not supported; ReadOptions::ignore_wrapping reads the model without \
-             them (paths then run straight between their points)"
-        )))
-    }
 }

@@ -3,3 +3,4 @@
 pub mod curves;
 pub mod hill;
 pub mod path;
+pub mod wrap;

@@ -27,7 +27,8 @@ use crate::dynamics::joint::AxisFunction;
 use crate::dynamics::kinematics::ensure_positions;
 use crate::dynamics::{Coupling, DynamicsError, DynamicsWorkspace};
 use crate::model::{Model, PathPointKind};
-use crate::spatial::{SpatialForce, SpatialMotion};
+use crate::muscle::wrap::{Vertex, WrapInput, WrappedPath, wrapped_path};
+use crate::spatial::{SpatialForce, SpatialMotion, Transform};
 
 /// Errors of the muscle path module.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -297,6 +298,8 @@ pub struct PathWorkspace {
     /// Generalized force per newton of tension of each moving-point term (m or 1): the part of
     /// the moment arm that is not a load on a body (the point slides on its body).
     pub moving_generalized: Vec<f64>,
+    /// The muscles whose paths wrap (none for the neck, which then never enters this code).
+    wrapped: Option<Box<WrappedMuscles>>,
 }
 
 impl PathWorkspace {
@@ -397,6 +400,14 @@ impl PathWorkspace {
                     body: index_u32(p.body),
                     slot: index_u32(first_slot + slot),
                 });
+            }
+            // The bodies of the surfaces the path wraps over carry its tangent points.
+            let m_index = muscles.len();
+            for w in model.wrapping.of_muscle(m_index) {
+                let b = model.wrapping.surfaces[w.surface].body;
+                if !bodies.contains(&b) {
+                    bodies.push(b);
+                }
             }
             let mut spanned = Vec::new();
             for (j, joint) in dws.joints.iter().enumerate() {
@@ -516,6 +527,13 @@ impl PathWorkspace {
                 mm.products = first_product..products.len();
             }
         }
+        let wrapped = if model.wrapping.is_empty() {
+            None
+        } else {
+            Some(Box::new(WrappedMuscles::new(
+                model, dws, &muscles, &points, &slot_body, coupling,
+            )?))
+        };
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
         let slot_muscle = muscles
             .iter()
@@ -546,6 +564,7 @@ impl PathWorkspace {
             slot_wrench: vec![SpatialForce::zero(); ns],
             moving_generalized: vec![0.0; moving.len()],
             moving,
+            wrapped,
         })
     }
 
@@ -657,6 +676,7 @@ pub fn muscle_paths(
         products,
         slot_products,
         moving_reduced,
+        wrapped,
         ..
     } = pws;
     let full = *full_moment_arms || reduced.is_none();
@@ -672,8 +692,7 @@ pub fn muscle_paths(
     for sp in special.iter() {
         match &sp.kind {
             SpecialKind::Conditional { coordinate, range } => {
-                let v = q[*coordinate];
-                point_active[sp.point] = v >= range[0] && v <= range[1];
+                point_active[sp.point] = conditional_active(q[*coordinate], range);
             }
             SpecialKind::Moving {
                 functions,
@@ -697,6 +716,17 @@ pub fn muscle_paths(
             &point_ground[pts.clone()],
             &point_active[pts.clone()],
             &mut point_force[pts],
+            slot_wrench,
+        );
+    }
+    // Wrapped paths replace their straight lengths, point forces and slot wrenches.
+    if let Some(wm) = wrapped.as_mut() {
+        wm.apply(
+            dws,
+            point_ground,
+            point_active,
+            length,
+            point_force,
             slot_wrench,
         );
     }
@@ -737,6 +767,9 @@ pub fn muscle_paths(
                 arm_value[column] += v * g;
             }
         }
+        if let Some(wm) = wrapped.as_mut() {
+            wm.reduced_moment_arms(q, muscles, arm_columns, arm_value);
+        }
         // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order.
         lengthening_speed.fill(0.0);
         let stored = moment_arm_reduced.as_mut_slice();
@@ -765,6 +798,11 @@ pub fn muscle_paths(
             for t in mm.moving.clone() {
                 let c = moving[t].1;
                 moment_arm[(m, c)] += moving_generalized[t];
+            }
+            if let Some(wm) = wrapped.as_mut()
+                && wm.wraps(m)
+            {
+                wm.full_moment_arms(q, m, &mm.coordinates, moment_arm);
             }
             if reduced.is_none() {
                 let mut speed = 0.0;
@@ -830,4 +868,321 @@ fn path_points(
 fn add_point_force(w: &mut SpatialForce, p: &Vector3<f64>, f: &Vector3<f64>) {
     w.angular += p.cross(f);
     w.linear += f;
+}
+
+/// OpenSim's test of a `ConditionalPathPoint`: active while the coordinate is within its range,
+/// widened by 1e-5 (rad or m) at both ends.
+fn conditional_active(value: f64, range: &[f64; 2]) -> bool {
+    value >= range[0] - 1e-5 && value <= range[1] + 1e-5
+}
+
+/// Step of the central differences that give a wrapped path's moment arms (rad or m).
+///
+/// A wrapped length is OpenSim's, and OpenSim's is not stationary in its tangent points (the
+/// cylinder's are slid by a heuristic, the ellipsoid's converge to a tolerance, the ellipsoid's
+/// curve is a polyline), so the virtual work of the tension at fixed tangent points (OpenSim's
+/// `computeMomentArm`) is not `−∂l/∂q`; the difference `−(l(q + h) − l(q − h))/2h` is, to
+/// O(h²) and the round-off of l over h (about 1e-10 m for the arm models).
+pub const WRAP_DIFFERENCE_STEP: f64 = 1e-6;
+
+/// A path point of a wrapped muscle, as the differences re-evaluate it.
+#[derive(Debug, Clone)]
+struct WrapPoint {
+    body: usize,
+    /// Its flat slot.
+    slot: usize,
+    location: Vector3<f64>,
+    kind: Option<SpecialKind>,
+}
+
+/// One muscle whose path has wraps.
+#[derive(Debug, Clone)]
+struct WrappedMuscle {
+    muscle: usize,
+    /// Its first point in the flat point arrays.
+    first_point: usize,
+    points: Vec<WrapPoint>,
+    /// Body and surface pose in the body of each wrap, in `PathWrapSet` order.
+    wrap_frames: Vec<(usize, Transform)>,
+    /// The wraps with their surfaces' poses in ground, updated per evaluation.
+    inputs: Vec<WrapInput>,
+    /// Flat slot of each wrap's body.
+    wrap_slots: Vec<usize>,
+    /// Its slots in the flat slot arrays.
+    slots: std::ops::Range<usize>,
+    /// The path at the state of the last [`muscle_paths`].
+    path: WrappedPath,
+}
+
+/// The wrapped muscles of a model, with what their moment-arm differences need.
+#[derive(Debug, Clone)]
+struct WrappedMuscles {
+    muscles: Vec<WrappedMuscle>,
+    /// Index into `muscles` of each model muscle, if it wraps.
+    of_muscle: Vec<Option<usize>>,
+    /// Kinematics at the displaced states.
+    dws: DynamicsWorkspace,
+    q: Vec<f64>,
+    ground: Vec<Vector3<f64>>,
+    active: Vec<bool>,
+    path: WrappedPath,
+    /// Per reduced coordinate, its column of the coupling: (full coordinate, C entry).
+    directions: Vec<Vec<(usize, f64)>>,
+}
+
+impl WrappedMuscles {
+    fn new(
+        model: &Model,
+        dws: &DynamicsWorkspace,
+        muscles: &[MuscleModel],
+        points: &[PointModel],
+        slot_body: &[usize],
+        coupling: Option<&Coupling>,
+    ) -> Result<Self, PathError> {
+        let mut wrapped = Vec::new();
+        let mut of_muscle = vec![None; model.muscles.len()];
+        let (mut max_points, mut max_wraps) = (0, 0);
+        for (m, (mu, mm)) in model.muscles.iter().zip(muscles).enumerate() {
+            let wraps: Vec<_> = model.wrapping.of_muscle(m).collect();
+            if wraps.is_empty() {
+                continue;
+            }
+            let slots = mm.first_slot..mm.first_slot + mm.n_slots;
+            let mut wrap_frames = Vec::new();
+            let mut inputs = Vec::new();
+            let mut wrap_slots = Vec::new();
+            for w in wraps {
+                let s = &model.wrapping.surfaces[w.surface];
+                let x_body_surface = Transform::from_isometry(&s.x_body_surface);
+                wrap_frames.push((s.body, x_body_surface));
+                let slot = slots
+                    .clone()
+                    .find(|&k| slot_body[k] == s.body)
+                    .expect("every wrap body has a slot");
+                wrap_slots.push(slot);
+                inputs.push(WrapInput {
+                    surface: w.surface,
+                    shape: s.shape,
+                    quadrant: s.quadrant,
+                    method: w.method,
+                    range: w.range,
+                    active: s.active,
+                    x_ground_surface: Transform::identity(),
+                });
+            }
+            let points = mu
+                .path
+                .iter()
+                .enumerate()
+                .map(|(j, p)| WrapPoint {
+                    body: p.body,
+                    slot: points[mm.first_point + j].slot as usize,
+                    location: p.location,
+                    kind: match &p.kind {
+                        PathPointKind::Fixed => None,
+                        PathPointKind::Conditional { coordinate, range } => {
+                            Some(SpecialKind::Conditional {
+                                coordinate: *coordinate,
+                                range: *range,
+                            })
+                        }
+                        PathPointKind::Moving {
+                            location,
+                            coordinates,
+                        } => Some(SpecialKind::Moving {
+                            functions: [
+                                AxisFunction::new(&location[0]),
+                                AxisFunction::new(&location[1]),
+                                AxisFunction::new(&location[2]),
+                            ],
+                            coordinates: *coordinates,
+                        }),
+                    },
+                })
+                .collect::<Vec<_>>();
+            max_points = max_points.max(points.len());
+            max_wraps = max_wraps.max(inputs.len());
+            of_muscle[m] = Some(wrapped.len());
+            wrapped.push(WrappedMuscle {
+                muscle: m,
+                first_point: mm.first_point,
+                path: WrappedPath::with_capacity(points.len(), inputs.len()),
+                points,
+                wrap_frames,
+                inputs,
+                wrap_slots,
+                slots,
+            });
+        }
+        let directions = match coupling {
+            Some(cp) => {
+                let mut d = vec![Vec::new(); cp.n_reduced()];
+                for &(i, r, v) in &cp.entries {
+                    d[r].push((i, v));
+                }
+                d
+            }
+            None => Vec::new(),
+        };
+        Ok(WrappedMuscles {
+            muscles: wrapped,
+            of_muscle,
+            dws: dws.clone(),
+            q: vec![0.0; dws.n_coordinates()],
+            ground: vec![Vector3::zeros(); max_points],
+            active: vec![true; max_points],
+            path: WrappedPath::with_capacity(max_points, max_wraps),
+            directions,
+        })
+    }
+
+    /// Whether model muscle `m` wraps.
+    fn wraps(&self, m: usize) -> bool {
+        self.of_muscle[m].is_some()
+    }
+
+    /// The wrapped lengths, point forces and slot wrenches at the kinematics of `dws`, from the
+    /// points' ground positions and activity.
+    fn apply(
+        &mut self,
+        dws: &DynamicsWorkspace,
+        point_ground: &[Vector3<f64>],
+        point_active: &[bool],
+        length: &mut [f64],
+        point_force: &mut [Vector3<f64>],
+        slot_wrench: &mut [SpatialForce],
+    ) {
+        for wm in &mut self.muscles {
+            set_surface_poses(&mut wm.inputs, &wm.wrap_frames, &dws.x_ground_body);
+            let pts = wm.first_point..wm.first_point + wm.points.len();
+            length[wm.muscle] = wrapped_path(
+                &point_ground[pts.clone()],
+                &point_active[pts.clone()],
+                &wm.inputs,
+                &mut wm.path,
+            );
+            // Unit tension pulls each vertex along its straight neighbours (none across a
+            // curve); a tangent point's pull is a load on its surface's body.
+            point_force[pts].fill(Vector3::zeros());
+            slot_wrench[wm.slots.clone()].fill(SpatialForce::zero());
+            let v = &wm.path.vertices;
+            let unit = |i: usize| {
+                let d = v[i + 1].1 - v[i].1;
+                let n = d.norm();
+                if n > 1e-12 { d / n } else { Vector3::zeros() }
+            };
+            for i in 0..v.len() {
+                let mut f = Vector3::zeros();
+                if i > 0 && !wm.path.is_curve(i - 1) {
+                    f -= unit(i - 1);
+                }
+                if i + 1 < v.len() && !wm.path.is_curve(i) {
+                    f += unit(i);
+                }
+                let slot = match v[i].0 {
+                    Vertex::Point(k) => {
+                        point_force[wm.first_point + k] = f;
+                        wm.points[k].slot
+                    }
+                    Vertex::Tangent { wrap, .. } => wm.wrap_slots[wrap],
+                };
+                add_point_force(&mut slot_wrench[slot], &v[i].1, &f);
+            }
+        }
+    }
+
+    /// Overwrites the reduced moment arms of the wrapped muscles by central differences.
+    fn reduced_moment_arms(
+        &mut self,
+        q: &[f64],
+        muscles: &[MuscleModel],
+        arm_columns: &[ArmColumn],
+        arm_value: &mut [f64],
+    ) {
+        for k in 0..self.muscles.len() {
+            let m = self.muscles[k].muscle;
+            for c in muscles[m].arm_columns.clone() {
+                let r = arm_columns[c].reduced;
+                let direction = std::mem::take(&mut self.directions[r]);
+                arm_value[c] = self.difference(k, q, &direction);
+                self.directions[r] = direction;
+            }
+        }
+    }
+
+    /// Overwrites muscle `m`'s full moment arms about `coordinates` by central differences.
+    fn full_moment_arms(
+        &mut self,
+        q: &[f64],
+        m: usize,
+        coordinates: &[usize],
+        moment_arm: &mut DMatrix<f64>,
+    ) {
+        let Some(k) = self.of_muscle[m] else { return };
+        for &c in coordinates {
+            moment_arm[(m, c)] = self.difference(k, q, &[(c, 1.0)]);
+        }
+    }
+
+    /// `−(l(q + h·d) − l(q − h·d))/2h` for wrapped muscle `k` along direction `d` (full
+    /// coordinates, sparse).
+    fn difference(&mut self, k: usize, q: &[f64], direction: &[(usize, f64)]) -> f64 {
+        let h = WRAP_DIFFERENCE_STEP;
+        let plus = self.length_at(k, q, direction, h);
+        let minus = self.length_at(k, q, direction, -h);
+        -(plus - minus) / (2.0 * h)
+    }
+
+    /// Wrapped muscle `k`'s length at `q + step·d` (m).
+    fn length_at(&mut self, k: usize, q: &[f64], direction: &[(usize, f64)], step: f64) -> f64 {
+        self.q.copy_from_slice(q);
+        for &(i, v) in direction {
+            self.q[i] += step * v;
+        }
+        ensure_positions(&mut self.dws, &self.q);
+        let wm = &mut self.muscles[k];
+        let x = &self.dws.x_ground_body;
+        for (j, p) in wm.points.iter().enumerate() {
+            let (g, a) = point_at(p, x, &self.q);
+            self.ground[j] = g;
+            self.active[j] = a;
+        }
+        set_surface_poses(&mut wm.inputs, &wm.wrap_frames, x);
+        let n = wm.points.len();
+        wrapped_path(
+            &self.ground[..n],
+            &self.active[..n],
+            &wm.inputs,
+            &mut self.path,
+        )
+    }
+}
+
+/// Ground position (m) and activity of a path point at the kinematics `x` and coordinates `q`.
+fn point_at(p: &WrapPoint, x: &[Transform], q: &[f64]) -> (Vector3<f64>, bool) {
+    let xb = &x[p.body];
+    match &p.kind {
+        None => (xb.transform_point(&p.location), true),
+        Some(SpecialKind::Conditional { coordinate, range }) => (
+            xb.transform_point(&p.location),
+            conditional_active(q[*coordinate], range),
+        ),
+        Some(SpecialKind::Moving {
+            functions,
+            coordinates,
+        }) => {
+            let mut l = Vector3::zeros();
+            for i in 0..3 {
+                l[i] = functions[i].eval(q[coordinates[i]]).0;
+            }
+            (xb.transform_point(&l), true)
+        }
+    }
+}
+
+/// Each wrap's surface pose in ground from its body's.
+fn set_surface_poses(inputs: &mut [WrapInput], frames: &[(usize, Transform)], x: &[Transform]) {
+    for (input, (body, x_body_surface)) in inputs.iter_mut().zip(frames) {
+        input.x_ground_surface = x[*body].compose(x_body_surface);
+    }
 }

@@ -84,6 +84,7 @@ pub fn hyoid_from_csv() -> Model {
         couplers: vec![],
         muscles: vec![],
         bushings: vec![],
+        wrapping: Default::default(),
         gravity: Vector3::new(0.0, -9.80665, 0.0),
     };
     for r in rows("hyoid12_bodies.csv") {

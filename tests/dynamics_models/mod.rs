@@ -118,6 +118,7 @@ pub fn empty_model(name: &str) -> Model {
         couplers: vec![],
         muscles: vec![],
         bushings: vec![],
+        wrapping: Default::default(),
         gravity: Vector3::new(0.0, -G, 0.0),
     }
 }

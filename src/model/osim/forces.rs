@@ -5,18 +5,20 @@ use nalgebra::{Point3, Vector3};
 use super::frames::Frames;
 use super::functions::read_wrapped;
 use super::joints::Tree;
+use super::wrap::{RawPathWrap, read_path_wrap};
 use super::xml::El;
-use super::{Ctx, OsimError, reason, skip_groups, wrap_entry};
+use super::{Ctx, OsimError, reason, skip_groups};
 use crate::model::{Bushing, Function, Muscle, MuscleKind, PathPoint, PathPointKind};
 
-/// Muscles and bushings of a `<ForceSet>`, in file order.
+/// Muscles, bushings and the muscles' path wraps of a `<ForceSet>`, in file order.
 pub(super) fn read_forces(
     set: El,
     frames: &Frames,
     tree: &Tree,
     ctx: &mut Ctx,
-) -> Result<(Vec<Muscle>, Vec<Bushing>), OsimError> {
+) -> Result<(Vec<Muscle>, Vec<Bushing>, Vec<RawPathWrap>), OsimError> {
     let (mut muscles, mut bushings): (Vec<Muscle>, Vec<Bushing>) = (Vec::new(), Vec::new());
+    let mut wraps = Vec::new();
     for c in set.children() {
         match c.tag() {
             "objects" => {
@@ -45,7 +47,7 @@ pub(super) fn read_forces(
                             ));
                         }
                     };
-                    let m = read_muscle(f, kind, frames, tree, ctx)?;
+                    let m = read_muscle(f, kind, frames, tree, ctx, muscles.len(), &mut wraps)?;
                     if muscles.iter().any(|o| o.name == m.name) {
                         return Err(f.invalid("a second muscle with this name"));
                     }
@@ -56,7 +58,7 @@ pub(super) fn read_forces(
             _ => return Err(c.unsupported("unknown element in <ForceSet>")),
         }
     }
-    Ok((muscles, bushings))
+    Ok((muscles, bushings, wraps))
 }
 
 /// `appliesForce` (default true), or the pre-4.0 `isDisabled`.
@@ -108,6 +110,8 @@ fn read_muscle(
     frames: &Frames,
     tree: &Tree,
     ctx: &mut Ctx,
+    index: usize,
+    wraps: &mut Vec<RawPathWrap>,
 ) -> Result<Muscle, OsimError> {
     if el.name().is_empty() {
         return Err(el.invalid("a muscle needs a name"));
@@ -144,7 +148,7 @@ fn read_muscle(
         };
         match c.tag() {
             "appliesForce" | "isDisabled" => {}
-            "GeometryPath" => path = Some(read_path(c, frames, tree, ctx)?),
+            "GeometryPath" => path = Some(read_path(c, frames, tree, ctx, index, wraps)?),
             "max_isometric_force" => m.max_isometric_force = positive(c)?,
             "optimal_fiber_length" => m.optimal_fiber_length = positive(c)?,
             "tendon_slack_length" => {
@@ -220,14 +224,18 @@ fn require_value(c: El, expected: f64) -> Result<(), OsimError> {
     }
 }
 
-/// The points of a `GeometryPath`, origin to insertion.
+/// The points of a `GeometryPath`, origin to insertion; its `PathWrap`s are appended to `wraps`
+/// (in `PathWrapSet` order), unless wrapping is ignored.
 fn read_path(
     el: El,
     frames: &Frames,
     tree: &Tree,
     ctx: &mut Ctx,
+    muscle: usize,
+    wraps: &mut Vec<RawPathWrap>,
 ) -> Result<Vec<PathPoint>, OsimError> {
     let mut points = Vec::new();
+    let first_wrap = wraps.len();
     for c in el.children() {
         match c.tag() {
             "PathPointSet" => {
@@ -251,7 +259,15 @@ fn read_path(
                                 if w.tag() != "PathWrap" {
                                     return Err(w.unsupported("only <PathWrap> is expected here"));
                                 }
-                                wrap_entry(w, ctx, "path wrapping surfaces")?;
+                                if let Some(active) = w.child("active")
+                                    && !active.bool()?
+                                {
+                                    ctx.skip(w, reason::INACTIVE_WRAP);
+                                } else if ctx.options.ignore_wrapping {
+                                    ctx.skip(w, reason::WRAP_IGNORED);
+                                } else {
+                                    wraps.push(read_path_wrap(w, ctx, muscle)?);
+                                }
                             }
                         }
                         "groups" => skip_groups(s, ctx)?,
@@ -267,6 +283,9 @@ fn read_path(
             "a path needs at least two points (has {})",
             points.len()
         )));
+    }
+    for w in &mut wraps[first_wrap..] {
+        w.n_points = points.len();
     }
     Ok(points)
 }

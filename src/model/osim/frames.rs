@@ -143,7 +143,7 @@ fn check_offset_frame(el: El, ctx: &mut Ctx) -> Result<(), OsimError> {
     for c in el.children() {
         match c.tag() {
             "socket_parent" | "translation" | "orientation" => {}
-            "WrapObjectSet" => wrap_object_set(c, ctx)?,
+            "WrapObjectSet" => wrap_object_set(c, ctx, None)?,
             // Nested frames are indexed by the scan itself.
             "components" => {
                 if let Some(o) = c.children().find(|o| o.tag() != "PhysicalOffsetFrame") {

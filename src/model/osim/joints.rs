@@ -26,7 +26,13 @@ pub(super) struct RawBody<'a, 'i> {
 pub(super) fn check_ground(el: El, ctx: &mut Ctx) -> Result<(), OsimError> {
     for c in el.children() {
         match c.tag() {
-            "WrapObjectSet" => wrap_object_set(c, ctx)?,
+            "WrapObjectSet" => {
+                let ground = match el.name() {
+                    "" => "ground",
+                    n => n,
+                };
+                wrap_object_set(c, ctx, Some(ground))?
+            }
             "components" => check_frame_components(c)?,
             _ => ctx.display_or_unsupported(c, "<Ground>")?,
         }
@@ -89,7 +95,7 @@ fn read_body<'a, 'i>(el: El<'a, 'i>, ctx: &mut Ctx) -> Result<RawBody<'a, 'i>, O
                 let v = c.f64_n(6, "six numbers (Ixx Iyy Izz Ixy Ixz Iyz)")?;
                 inertia = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]);
             }
-            "WrapObjectSet" => wrap_object_set(c, ctx)?,
+            "WrapObjectSet" => wrap_object_set(c, ctx, Some(el.name()))?,
             "components" => check_frame_components(c)?,
             _ => ctx.display_or_unsupported(c, "<Body>")?,
         }
