@@ -52,12 +52,22 @@ pub enum Vertex {
 }
 
 /// The current path: its points in order, in ground (m), and each wrap's curve length (m).
+///
+/// A tangent point has two positions in OpenSim. Its location on its body is what the next
+/// wrap's segment starts or ends at, and it is replaced each time its wrap is recomputed; but
+/// the position in ground that lengths and length changes use is `Point::getLocationInGround`,
+/// cached on its first use after the state changed and not refreshed when the location is set
+/// again. So with several wraps, whose tangent points move between the passes, OpenSim measures
+/// straight segments to where a tangent point was when it was first measured. That is kept
+/// here: `cached` holds each tangent point's first-measured position.
 #[derive(Debug, Clone, Default)]
 pub struct WrappedPath {
-    /// The points, origin to insertion.
+    /// The points, origin to insertion (after [`wrapped_path`], tangent points at the positions
+    /// their lengths were measured to).
     pub vertices: Vec<(Vertex, Vector3<f64>)>,
     /// Curve length of each wrap while its tangent points are in the path (m).
     pub curve: Vec<f64>,
+    cached: Vec<[Option<Vector3<f64>>; 2]>,
     order: Vec<usize>,
     result: Vec<Code>,
 }
@@ -76,6 +86,7 @@ impl WrappedPath {
         WrappedPath {
             vertices: Vec::with_capacity(n_points + 2 * n_wraps),
             curve: vec![0.0; n_wraps],
+            cached: vec![[None; 2]; n_wraps],
             order: Vec::with_capacity(n_wraps),
             result: Vec::with_capacity(n_wraps),
         }
@@ -89,10 +100,24 @@ impl WrappedPath {
         }
     }
 
-    /// The path's length (m): straight segments and curves.
-    pub fn length(&self) -> f64 {
+    /// The position in ground of vertex `i` as lengths measure it (m): a tangent point's
+    /// first-measured position.
+    fn measured(&mut self, i: usize) -> Vector3<f64> {
+        let (v, p) = self.vertices[i];
+        match v {
+            Vertex::Point(_) => p,
+            Vertex::Tangent { wrap, second, .. } => {
+                *self.cached[wrap][usize::from(second)].get_or_insert(p)
+            }
+        }
+    }
+
+    /// The path's length (m): straight segments and curves (OpenSim's
+    /// `calcLengthAfterPathComputation`).
+    fn measure(&mut self) -> f64 {
         let mut total = 0.0;
         for i in 0..self.vertices.len().saturating_sub(1) {
+            let (a, b) = (self.measured(i), self.measured(i + 1));
             if self.is_curve(i) {
                 if let Vertex::Tangent {
                     wrap, second: true, ..
@@ -101,10 +126,19 @@ impl WrappedPath {
                     total += self.curve[wrap];
                 }
             } else {
-                total += (self.vertices[i].1 - self.vertices[i + 1].1).norm();
+                total += (a - b).norm();
             }
         }
         total
+    }
+
+    /// Ends a computation: the final length (m), tangent points at their measured positions.
+    fn finish(&mut self) -> f64 {
+        let length = self.measure();
+        for i in 0..self.vertices.len() {
+            self.vertices[i].1 = self.measured(i);
+        }
+        length
     }
 
     fn remove_tangents(&mut self, wrap: usize) {
@@ -131,9 +165,10 @@ pub fn wrapped_path(
             out.vertices.push((Vertex::Point(k), p));
         }
     }
+    out.cached.fill([None; 2]);
     let n_wraps = wraps.len();
     if n_wraps == 0 {
-        return out.length();
+        return out.finish();
     }
     out.order.clear();
     out.order.extend(0..n_wraps);
@@ -164,10 +199,10 @@ pub fn wrapped_path(
                 spec.range[1] as usize - 1
             };
             let Some(jfwd) = (first..=last).find(|&j| active[j]) else {
-                return out.length();
+                return out.finish();
             };
             let Some(jrev) = (first..=last).rev().find(|&j| active[j]) else {
-                return out.length();
+                return out.finish();
             };
             let index = |k: usize| {
                 out.vertices
@@ -205,10 +240,11 @@ pub fn wrapped_path(
                         break;
                     }
                     Outcome::Wrapped(wr) => {
-                        let change = (g1 - x.transform_point(&wr.r1)).norm()
+                        let (m1, m2) = (out.measured(pt1), out.measured(pt1 + 1));
+                        let change = (m1 - x.transform_point(&wr.r1)).norm()
                             + wr.length
-                            + (g2 - x.transform_point(&wr.r2)).norm()
-                            - (g1 - g2).norm();
+                            + (m2 - x.transform_point(&wr.r2)).norm()
+                            - (m1 - m2).norm();
                         if change < min_change {
                             best = Some((pt1 + 1, wr));
                             min_change = change;
@@ -230,7 +266,7 @@ pub fn wrapped_path(
                 out.curve[w] = wr.length;
             }
         }
-        let length = out.length();
+        let length = out.measure();
         if (length - last_length).abs() < 0.0005 {
             break;
         }
@@ -244,5 +280,5 @@ pub fn wrapped_path(
             out.remove_tangents(0);
         }
     }
-    out.length()
+    out.finish()
 }

@@ -1,0 +1,134 @@
+"""Cross-check of wrapped muscle paths against OpenSim 4.6: lengths and moment arms of the arm26
+muscles and of MoBL-ARMS 41's seven elbow muscles at poses drawn over the elbow's range (and the
+shoulder's), where the paths wrap and unwrap.
+
+Our values come from `examples/path_lengths.rs` (our reader, kinematics and wrapping on the same
+.osim); every coordinate is set explicitly on both sides (OpenSim's without enforcing its
+constraints), so both evaluate the same pose.
+
+Moment arms are compared with the central difference −(l(q + h) − l(q − h))/2h of OpenSim's
+lengths, not with OpenSim's `computeMomentArm`: that one is the virtual work of the tension with
+the tangent points held on their surfaces, which is not −∂l/∂q for OpenSim's wrapping (its
+tangent points are heuristic, not where the length is stationary); on arm26's TRIlong, with two
+wraps active, it differs from the difference by up to 4 mm. Ours are the same central difference
+of our lengths (`aviator_neck::muscle::path::WRAP_DIFFERENCE_STEP`, h = 1e-6), so the two agree
+when the lengths agree, including where a length's heuristics switch.
+
+With several wraps (arm26's TRIlong has three), OpenSim measures straight segments to where a
+tangent point was when its position in ground was first cached in the state, not to where a
+later pass moved it (`aviator_neck::muscle::wrap::WrappedPath`); ours does the same, which is
+what makes TRIlong agree (without it, by up to 4.6 mm).
+"""
+
+import json
+import pathlib
+import random
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import opensim
+
+from neck_tools import ROOT
+
+TOL_LENGTH = 1e-6  # m
+TOL_MOMENT_ARM = 1e-6  # m
+H = 1e-6  # rad, as WRAP_DIFFERENCE_STEP
+ARM26 = ROOT / "data" / "arm26" / "arm26.osim"
+MOBL = ROOT / "data" / "mobl-arms-41" / "MOBL_ARMS_41.osim"
+ELBOW_MUSCLES = ["TRIlong", "TRImed", "TRIlat", "BIClong", "BICshort", "BRD", "BRA"]
+
+
+def our_values(osim: pathlib.Path, names, poses, tmp: pathlib.Path):
+    path = tmp / "poses.csv"
+    path.write_text(",".join(names) + "\n" + "".join(",".join(repr(v) for v in p) + "\n" for p in poses))
+    cmd = ["cargo", "run", "--release", "--quiet", "--example", "path_lengths", "--", str(osim), str(path)]
+    out = subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def compare(osim: pathlib.Path, varied, muscles, tmp: pathlib.Path, n_random=40, grid=None):
+    model = opensim.Model(str(osim))
+    state = model.initSystem()
+    coords = model.getCoordinateSet()
+    names = [coords.get(i).getName() for i in range(coords.getSize())]
+    base = [coords.get(i).getValue(state) for i in range(coords.getSize())]
+    rng = random.Random(11)
+    poses = []
+    for _ in range(n_random):
+        p = list(base)
+        for n in varied:
+            c = coords.get(n)
+            p[names.index(n)] = rng.uniform(c.getRangeMin(), c.getRangeMax())
+        poses.append(p)
+    # The elbow swept finely at the default shoulder: wraps switch on and off along it.
+    elbow, steps = grid
+    c = coords.get(elbow)
+    for k in range(steps + 1):
+        p = list(base)
+        p[names.index(elbow)] = c.getRangeMin() + (c.getRangeMax() - c.getRangeMin()) * k / steps
+        poses.append(p)
+    ours = our_values(osim, names, poses, tmp)
+
+    def length(muscle, pose):
+        for n, v in zip(names, pose):
+            coords.get(n).setValue(state, v, False)
+        model.realizePosition(state)
+        return model.getMuscles().get(muscle).getLength(state)
+
+    worst = {"length": 0.0, "moment_arm": 0.0}
+    for p, report in zip(poses, ours):
+        rows = {r["name"]: r for r in report}
+        for mu in muscles:
+            row = rows[mu]
+            d = abs(length(mu, p) - row["length"])
+            worst["length"] = max(worst["length"], d)
+            assert d < TOL_LENGTH, f"{osim.name} {mu} at {p}: length differs by {d:.3e} m"
+            for n in varied:
+                i = names.index(n)
+                plus, minus = list(p), list(p)
+                plus[i] += H
+                minus[i] -= H
+                fd = -(length(mu, plus) - length(mu, minus)) / (2 * H)
+                d = abs(fd - row["moment_arm"][n])
+                worst["moment_arm"] = max(worst["moment_arm"], d)
+                assert d < TOL_MOMENT_ARM, f"{osim.name} {mu} about {n} at {p}: {row['moment_arm'][n]} vs {fd}"
+    print(f"{osim.name}: worst differences over {len(poses)} poses: {worst}", file=sys.stderr)
+    return worst
+
+
+def test_arm26_paths_match_opensim(tmp_path):
+    compare(
+        ARM26,
+        ["r_shoulder_elev", "r_elbow_flex"],
+        ["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"],
+        tmp_path,
+        grid=("r_elbow_flex", 200),
+    )
+
+
+def mobl_elbow_file(tmp: pathlib.Path) -> pathlib.Path:
+    """MoBL-ARMS 41 with only the seven elbow muscles, without its ligaments, coordinate limit
+    forces and torus wrap objects (which only other muscles wrap over): both sides read this file."""
+    tree = ET.parse(MOBL)
+    root = tree.getroot()
+    for parent in root.iter():
+        for child in list(parent):
+            tag = child.tag
+            drop = tag in ("Ligament", "CoordinateLimitForce", "WrapTorus")
+            drop = drop or (tag.endswith("Muscle") and child.get("name") not in ELBOW_MUSCLES)
+            if drop:
+                parent.remove(child)
+    out = tmp / "MOBL_ARMS_41_elbow.osim"
+    tree.write(out)
+    return out
+
+
+def test_mobl_elbow_paths_match_opensim(tmp_path):
+    compare(
+        mobl_elbow_file(tmp_path),
+        ["elbow_flexion", "pro_sup", "shoulder_elv", "elv_angle", "shoulder_rot"],
+        ELBOW_MUSCLES,
+        tmp_path,
+        grid=("elbow_flexion", 130),
+    )
