@@ -3,7 +3,9 @@
 //! the file and the line).
 
 use aviator_neck::model::osim::{OsimError, ReadOptions, read_osim_str, read_osim_str_with};
-use aviator_neck::model::{Function, JointKind, MotionType, MuscleKind, PathPointKind};
+use aviator_neck::model::{
+    Function, JointKind, MotionType, MuscleKind, PathPointKind, Quadrant, WrapMethod, WrapShape,
+};
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 /// A pendulum on a pin with one DeGroote muscle; markers `@BODY@`, `@JOINTS@`, `@FORCES@`,
@@ -587,25 +589,62 @@ fn muscle_defaults_per_class_and_unimplemented_degroote_variants() {
 }
 
 #[test]
-fn wrapping_is_an_error_unless_ignored() {
-    let wrap = "<WrapObjectSet name=\"wrapobjectset\"><objects><WrapCylinder name=\"cyl\">\
+fn wrap_objects_and_path_wraps_are_read_and_unsupported_ones_named() {
+    let cylinder = "<WrapObjectSet name=\"wrapobjectset\"><objects><WrapCylinder name=\"cyl\">\
+        <translation>0 -0.1 0</translation><quadrant>-x</quadrant>\
         <radius>0.02</radius></WrapCylinder></objects><groups/></WrapObjectSet>";
-    let text = doc(&[("@BODY@", wrap)]);
-    let e = read_osim_str(&text, "w.osim").unwrap_err();
-    assert_eq!(site_of(&e).element, "WrapCylinder");
+    let path_wrap = "</PathPointSet><PathWrapSet><objects><PathWrap name=\"pw\">\
+        <wrap_object>cyl</wrap_object><method>midpoint</method><range>1 2</range></PathWrap>\
+        </objects></PathWrapSet>";
+    let text = doc(&[("@BODY@", cylinder)]).replacen("</PathPointSet>", path_wrap, 1);
+    let m = read_osim_str(&text, "w.osim").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.wrapping.surfaces.len(), 1);
+    let s = &m.wrapping.surfaces[0];
+    assert_eq!((s.name.as_str(), s.body, s.active), ("cyl", 1, true));
+    assert_eq!(s.quadrant, Quadrant { axis: 0, sign: -1 });
+    assert_eq!(s.x_body_surface.translation.vector.y, -0.1);
+    // OpenSim's default length, 1 m.
+    assert_eq!(
+        s.shape,
+        WrapShape::Cylinder {
+            radius: 0.02,
+            length: 1.0
+        }
+    );
+    let w = &m.wrapping.path_wraps[0];
+    assert_eq!((w.muscle, w.surface, w.range), (0, 0, [1, 2]));
+    assert_eq!(w.method, WrapMethod::Midpoint);
+    // An unknown surface, a range beyond the path, an unsupported shape and method.
+    let e = read_osim_str(
+        &text.replace("<wrap_object>cyl", "<wrap_object>nothing"),
+        "w.osim",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, OsimError::UnresolvedSocket { path, .. } if path == "nothing"),
+        "{e}"
+    );
+    let e = read_osim_str(&text.replace("<range>1 2", "<range>1 3"), "w.osim").unwrap_err();
+    assert_eq!(site_of(&e).element, "PathWrap");
+    let e = read_osim_str(&text.replace("midpoint", "axial"), "w.osim").unwrap_err();
+    assert_eq!(site_of(&e).element, "method");
+    let torus = doc(&[("@BODY@", &cylinder.replace("WrapCylinder", "WrapTorus"))]);
+    let e = read_osim_str(&torus, "w.osim").unwrap_err();
+    assert_eq!(site_of(&e).element, "WrapTorus");
     assert_eq!(site_of(&e).name, "cyl");
     assert!(e.to_string().contains("ignore_wrapping"), "{e}");
+    // Ignored: surfaces and path wraps left out and listed.
     let options = ReadOptions {
         ignore_wrapping: true,
     };
-    let (_, report) = read_osim_str_with(&text, "w.osim", &options).unwrap();
+    let (m, report) = read_osim_str_with(&torus, "w.osim", &options).unwrap();
+    assert!(m.wrapping.surfaces.is_empty());
     assert!(report.skipped.iter().any(|s| s.name == "cyl"));
+    let (m, report) = read_osim_str_with(&text, "w.osim", &options).unwrap();
+    assert!(m.wrapping.is_empty());
+    assert!(report.skipped.iter().any(|s| s.element == "PathWrap"));
+    // An inactive surface is kept, marked inactive (OpenSim skips it when wrapping).
     let inactive = text.replace("<radius>", "<active>false</active><radius>");
-    let (_, report) = read_osim_str_with(&inactive, "w.osim", &ReadOptions::default()).unwrap();
-    assert!(
-        report
-            .skipped
-            .iter()
-            .any(|s| s.name == "cyl" && s.reason.contains("active"))
-    );
+    let m = read_osim_str(&inactive, "w.osim").unwrap();
+    assert!(!m.wrapping.surfaces[0].active);
 }

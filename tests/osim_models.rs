@@ -1,14 +1,14 @@
 //! The OpenSim reader on the two elbow models in `data/`: arm26 (CC BY 3.0; the
 //! OpenSim team after Holzbaur et al. 2005) and MoBL-ARMS 41 (Saul et al. 2015, McFarland et
 //! al. 2019; BSD-3-Clause, non-commercial), checked against their CSV tables. Both have
-//! wrapping surfaces, which are an error unless `ReadOptions::ignore_wrapping` is set; MoBL-ARMS
-//! also has `Ligament`s and `CoordinateLimitForce`s, which this reader does not support.
+//! wrapping surfaces: arm26's cylinders and ellipsoids are read; MoBL-ARMS also has `WrapTorus`
+//! surfaces, `Ligament`s and `CoordinateLimitForce`s, which this reader does not support.
 
 use std::collections::HashMap;
 
 use aviator_neck::model::osim::{OsimError, ReadOptions, read_osim_file, read_osim_str_with};
 use aviator_neck::model::packaged::PackagedModel;
-use aviator_neck::model::{Function, JointKind, Model, MuscleKind, PathPointKind};
+use aviator_neck::model::{Function, JointKind, Model, MuscleKind, PathPointKind, WrapShape};
 use nalgebra::Vector3;
 
 fn table(folder: PackagedModel, name: &str) -> Vec<HashMap<String, String>> {
@@ -50,30 +50,6 @@ fn line_of(text: &str, needle: &str) -> u32 {
         .find(needle)
         .unwrap_or_else(|| panic!("{needle} not in text"));
     text[..at].matches('\n').count() as u32 + 1
-}
-
-/// The first wrapping surface of the file that is active, as (tag, name, line).
-fn first_active_wrap_object(text: &str) -> (String, String, u32) {
-    let mut from = 0;
-    while let Some(at) = text[from..].find("<Wrap") {
-        let start = from + at;
-        let tag: String = text[start + 1..]
-            .chars()
-            .take_while(|c| c.is_alphanumeric())
-            .collect();
-        from = start + 1;
-        if tag == "WrapObjectSet" {
-            continue;
-        }
-        let end = start + text[start..].find(&format!("</{tag}>")).unwrap();
-        if text[start..end].contains("<active>false</active>") {
-            continue;
-        }
-        let name_at = start + text[start..].find("name=\"").unwrap() + 6;
-        let name: String = text[name_at..].chars().take_while(|c| *c != '"').collect();
-        return (tag, name, line_of(text, &text[start..end]));
-    }
-    panic!("no wrap object")
 }
 
 /// Checks bodies and joints of `m` against the bodies and joints tables of `folder`.
@@ -206,19 +182,54 @@ fn check_muscles(m: &Model, folder: PackagedModel, prefix: &str, kind: MuscleKin
 }
 
 #[test]
-fn arm26_wrapping_is_an_error_naming_the_first_surface() {
-    let path = PackagedModel::Arm26.osim();
+fn arm26_reads_with_its_wrap_objects_as_its_table_lists_them() {
+    let m = read_osim_file(&PackagedModel::Arm26.osim()).unwrap_or_else(|e| panic!("{e}"));
+    let wraps = table(PackagedModel::Arm26, "arm26_wrap_objects.csv");
+    assert_eq!(m.wrapping.surfaces.len(), wraps.len());
+    for w in &wraps {
+        let s = m
+            .wrapping
+            .surfaces
+            .iter()
+            .find(|s| s.name == w["wrap_object"])
+            .unwrap_or_else(|| panic!("{}", w["wrap_object"]));
+        assert_eq!(m.bodies[s.body].name, w["body"]);
+        let t = nums(&w["translation_m"]);
+        assert_eq!(
+            s.x_body_surface.translation.vector,
+            Vector3::new(t[0], t[1], t[2])
+        );
+        let kind = match s.shape {
+            WrapShape::Cylinder { .. } => "WrapCylinder",
+            WrapShape::Sphere { .. } => "WrapSphere",
+            WrapShape::Ellipsoid { .. } => "WrapEllipsoid",
+        };
+        assert_eq!(kind, w["type"]);
+    }
+    // 7 PathWraps (docs/models.md §4.6), TRIlong's three in its PathWrapSet order.
+    assert_eq!(m.wrapping.path_wraps.len(), 7);
+    let tri = m.muscle_index("TRIlong").unwrap();
+    let order: Vec<&str> = m
+        .wrapping
+        .of_muscle(tri)
+        .map(|w| m.wrapping.surfaces[w.surface].name.as_str())
+        .collect();
+    assert_eq!(order, ["TRI", "TRIlonghh", "TRIlongglen"]);
+}
+
+#[test]
+fn mobl_arms_reads_its_cylinders_spheres_and_ellipsoids_and_names_the_first_torus() {
+    let path = PackagedModel::MoblArms41.osim();
     let text = std::fs::read_to_string(&path).unwrap();
-    let e = read_osim_file(&path).unwrap_err();
+    let e = read_osim_str_with(&text, "MOBL_ARMS_41.osim", &ReadOptions::default()).unwrap_err();
     let OsimError::Unsupported { site, .. } = &e else {
         panic!("{e}")
     };
-    let (tag, name, line) = first_active_wrap_object(&text);
     assert_eq!(
-        (site.element.as_str(), site.name.as_str(), site.line),
-        (tag.as_str(), name.as_str(), line)
+        (site.element.as_str(), site.name.as_str()),
+        ("WrapTorus", "Delt3")
     );
-    assert!(site.file.ends_with("arm26.osim"));
+    assert_eq!(site.line, line_of(&text, "<WrapTorus name=\"Delt3\">"));
 }
 
 #[test]
@@ -281,18 +292,9 @@ fn without(text: &str, tag: &str) -> String {
 }
 
 #[test]
-fn mobl_arms_errors_name_the_first_unsupported_element() {
+fn mobl_arms_without_wrapping_names_its_first_ligament() {
     let path = PackagedModel::MoblArms41.osim();
     let text = std::fs::read_to_string(&path).unwrap();
-    let e = read_osim_str_with(&text, "MOBL_ARMS_41.osim", &ReadOptions::default()).unwrap_err();
-    let (tag, name, line) = first_active_wrap_object(&text);
-    let OsimError::Unsupported { site, .. } = &e else {
-        panic!("{e}")
-    };
-    assert_eq!(
-        (site.element.as_str(), site.name.as_str(), site.line),
-        (tag.as_str(), name.as_str(), line)
-    );
     let options = ReadOptions {
         ignore_wrapping: true,
     };
