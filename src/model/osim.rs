@@ -425,9 +425,17 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         Some(c) => joints::read_constraints(c, &tree, ctx)?,
         None => Vec::new(),
     };
-    let (muscles, bushings, path_wraps) = match s.forces {
+    let forces::ForceSet {
+        muscles,
+        bushings,
+        path_wraps,
+    } = match s.forces {
         Some(f) => forces::read_forces(f, &frames, &tree, ctx)?,
-        None => (Vec::new(), Vec::new(), Vec::new()),
+        None => forces::ForceSet {
+            muscles: Vec::new(),
+            bushings: Vec::new(),
+            path_wraps: Vec::new(),
+        },
     };
     let wrapping = wrap::resolve(
         std::mem::take(&mut ctx.surfaces),

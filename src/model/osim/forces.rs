@@ -10,13 +10,21 @@ use super::xml::El;
 use super::{Ctx, OsimError, reason, skip_groups};
 use crate::model::{Bushing, Function, Muscle, MuscleKind, PathPoint, PathPointKind};
 
+/// What a `<ForceSet>` gives the model.
+pub(super) struct ForceSet {
+    pub muscles: Vec<Muscle>,
+    pub bushings: Vec<Bushing>,
+    /// The muscles' path wraps, muscle by muscle in `PathWrapSet` order.
+    pub path_wraps: Vec<RawPathWrap>,
+}
+
 /// Muscles, bushings and the muscles' path wraps of a `<ForceSet>`, in file order.
 pub(super) fn read_forces(
     set: El,
     frames: &Frames,
     tree: &Tree,
     ctx: &mut Ctx,
-) -> Result<(Vec<Muscle>, Vec<Bushing>, Vec<RawPathWrap>), OsimError> {
+) -> Result<ForceSet, OsimError> {
     let (mut muscles, mut bushings): (Vec<Muscle>, Vec<Bushing>) = (Vec::new(), Vec::new());
     let mut wraps = Vec::new();
     for c in set.children() {
@@ -58,7 +66,11 @@ pub(super) fn read_forces(
             _ => return Err(c.unsupported("unknown element in <ForceSet>")),
         }
     }
-    Ok((muscles, bushings, wraps))
+    Ok(ForceSet {
+        muscles,
+        bushings,
+        path_wraps: wraps,
+    })
 }
 
 /// `appliesForce` (default true), or the pre-4.0 `isDisabled`.

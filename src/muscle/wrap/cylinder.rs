@@ -73,7 +73,7 @@ pub fn wrap(
         if on(p1[axis]) || on(p2[axis]) {
             if crosses {
                 mandatory = true;
-            } else if !(dsign(p1[axis]) != dsign(p2[axis]) && !on(near12[axis])) {
+            } else if dsign(p1[axis]) == dsign(p2[axis]) || on(near12[axis]) {
                 return Outcome::NoWrap;
             }
         }

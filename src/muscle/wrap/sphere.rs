@@ -34,7 +34,7 @@ pub fn wrap(radius: f64, quadrant: Quadrant, p1: &Vector3<f64>, p2: &Vector3<f64
     }
     let l1 = (-b + disc.sqrt()) / (2.0 * a);
     let l2 = (-b - disc.sqrt()) / (2.0 * a);
-    if !(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0) || l1 < l2 {
+    if !(0.0 < l1 && l1 < 1.0 && 0.0 < l2 && l2 < 1.0) || l1 < l2 {
         return Outcome::NoWrap;
     }
     let (p1p2, _) = normalize_or_zero(&(p1 - p2));
@@ -76,7 +76,7 @@ pub fn wrap(radius: f64, quadrant: Quadrant, p1: &Vector3<f64>, p2: &Vector3<f64
             let tt = -tt;
             if mm.norm_squared() < radius * radius && tt > 0.0 && tt < 1.0 {
                 mandatory = true;
-            } else if !(dsign(p1[axis]) != dsign(p2[axis]) && !on(mm[axis])) {
+            } else if dsign(p1[axis]) == dsign(p2[axis]) || on(mm[axis]) {
                 return Outcome::NoWrap;
             }
         }
