@@ -14,9 +14,12 @@
 //! display-only elements (geometry, colours), markers, object groups, metadata, forces and
 //! constraints that are switched off (`appliesForce`/`isEnforced` false), and muscle properties
 //! the core's rigid-tendon muscle has no use for (Millard/Thelen curve shapes, tendon
-//! compliance, initial states). Wrapping surfaces are an error unless
-//! [`ReadOptions::ignore_wrapping`] is set; `CoordinateLimitForce`, `Ligament`, other joint
-//! types and other constraints are errors.
+//! compliance, initial states). Wrapping surfaces (`WrapCylinder`, `WrapSphere`,
+//! `WrapEllipsoid` in the `WrapObjectSet`s of bodies and ground) and each path's `PathWrapSet`
+//! are read into [`Model::wrapping`](super::Model::wrapping); `WrapTorus`, the `axial` method
+//! and wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a
+//! model without any wrapping. `CoordinateLimitForce`, `Ligament`, other joint types and other
+//! constraints are errors.
 //!
 //! Semantics follow OpenSim 4 (opensim-core and Simbody sources):
 //! * `PhysicalOffsetFrame` `orientation` is a body-fixed x-y-z rotation sequence,
@@ -179,10 +182,10 @@ pub enum OsimError {
 /// Options of the reader.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ReadOptions {
-    /// Read models with wrapping surfaces (`WrapObjectSet` entries, `PathWrap`s) by leaving
-    /// them out, listed in the [`ReadReport`]: muscle paths then run straight between their
-    /// points, so lengths and moment arms differ from OpenSim's where a path wraps. Off by
-    /// default: wrapping is then an error.
+    /// Read models by leaving out their wrapping surfaces (`WrapObjectSet` entries, `PathWrap`s),
+    /// listed in the [`ReadReport`]: muscle paths then run straight between their points, so
+    /// lengths and moment arms differ from OpenSim's where a path wraps. Off by default: the
+    /// supported surfaces are then read and wrapped over, and others are errors.
     pub ignore_wrapping: bool,
 }
 

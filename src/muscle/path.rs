@@ -2,7 +2,7 @@
 //! `r_j = −∂l/∂q_j`, analytic from the point Jacobians.
 //!
 //! A path is the polyline through its active points (a `ConditionalPathPoint` is active while its
-//! coordinate is inside its range, bounds included, as OpenSim tests it; a `MovingPathPoint`'s
+//! coordinate is inside its range widened by 1e-5, as OpenSim tests it; a `MovingPathPoint`'s
 //! location is a function of coordinates). With `u_k` the unit vector from active point k to
 //! k+1, a unit tension pulls point k with `f_k = u_k − u_{k−1}`, and by virtual work
 //! `−∂l/∂q_j = Σ_k f_k · ∂p_k/∂q_j`. The forces on the points of one body add up to a wrench;
@@ -19,6 +19,15 @@
 //!
 //! The same unit wrenches, scaled by the muscle tensions, are the muscles' loads on the bodies
 //! for the joint reactions ([`PathWorkspace::add_muscle_wrenches`]).
+//!
+//! A muscle whose path has wraps (`Model::wrapping`) takes its length from
+//! [`wrapped_path`](crate::muscle::wrap::wrapped_path) (OpenSim 4.6's wrapping), its point forces
+//! and unit wrenches from the straight parts of that path (a tangent point's pull on its surface's
+//! body), and its moment arms from the central difference of that length
+//! ([`WRAP_DIFFERENCE_STEP`]): OpenSim's wrapped length is not stationary in its tangent points,
+//! so virtual work at fixed tangent points would not be `−∂l/∂q`. For such a muscle
+//! `Jᵀ w + τ_moving = Rᵀ F` then holds only to that difference. A model without wraps (the neck)
+//! never enters this code.
 
 use nalgebra::{DMatrix, Vector3};
 use thiserror::Error;

@@ -76,12 +76,20 @@ def compare(osim: pathlib.Path, varied, muscles, tmp: pathlib.Path, n_random=40,
         model.realizePosition(state)
         return model.getMuscles().get(muscle).getLength(state)
 
+    def wraps(muscle):
+        """Whether OpenSim's current path has tangent points (at the state just realized)."""
+        path = opensim.GeometryPath.safeDownCast(model.getMuscles().get(muscle).getPath())
+        current = path.getCurrentPath(state)
+        return any(opensim.PathWrapPoint.safeDownCast(current.get(i)) is not None for i in range(current.getSize()))
+
     worst = {"length": 0.0, "moment_arm": 0.0}
+    seen = {mu: set() for mu in muscles}
     for p, report in zip(poses, ours):
         rows = {r["name"]: r for r in report}
         for mu in muscles:
             row = rows[mu]
             d = abs(length(mu, p) - row["length"])
+            seen[mu].add(wraps(mu))
             worst["length"] = max(worst["length"], d)
             assert d < TOL_LENGTH, f"{osim.name} {mu} at {p}: length differs by {d:.3e} m"
             for n in varied:
@@ -93,18 +101,21 @@ def compare(osim: pathlib.Path, varied, muscles, tmp: pathlib.Path, n_random=40,
                 d = abs(fd - row["moment_arm"][n])
                 worst["moment_arm"] = max(worst["moment_arm"], d)
                 assert d < TOL_MOMENT_ARM, f"{osim.name} {mu} about {n} at {p}: {row['moment_arm'][n]} vs {fd}"
-    print(f"{osim.name}: worst differences over {len(poses)} poses: {worst}", file=sys.stderr)
-    return worst
+    switching = sorted(mu for mu, states in seen.items() if len(states) == 2)
+    print(f"{osim.name}: worst differences over {len(poses)} poses: {worst}; wrap on and off: {switching}", file=sys.stderr)
+    return worst, switching
 
 
 def test_arm26_paths_match_opensim(tmp_path):
-    compare(
+    _, switching = compare(
         ARM26,
         ["r_shoulder_elev", "r_elbow_flex"],
         ["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"],
         tmp_path,
         grid=("r_elbow_flex", 200),
     )
+    # The poses cross wrap on/off transitions.
+    assert {"TRIlong", "TRIlat", "TRImed"} <= set(switching), switching
 
 
 def mobl_elbow_file(tmp: pathlib.Path) -> pathlib.Path:
@@ -125,10 +136,11 @@ def mobl_elbow_file(tmp: pathlib.Path) -> pathlib.Path:
 
 
 def test_mobl_elbow_paths_match_opensim(tmp_path):
-    compare(
+    _, switching = compare(
         mobl_elbow_file(tmp_path),
         ["elbow_flexion", "pro_sup", "shoulder_elv", "elv_angle", "shoulder_rot"],
         ELBOW_MUSCLES,
         tmp_path,
         grid=("elbow_flexion", 130),
     )
+    assert len(switching) >= 3, switching
