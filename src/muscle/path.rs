@@ -657,6 +657,22 @@ pub fn muscle_paths(
     dws: &mut DynamicsWorkspace,
     pws: &mut PathWorkspace,
 ) -> Result<(), PathError> {
+    straight_paths(model, q, qd, dws, pws)?;
+    if pws.wrapped.is_some() {
+        wrap_paths(q, qd, dws, pws);
+    }
+    Ok(())
+}
+
+/// Every muscle's path as the polyline through its active points (all of [`muscle_paths`] for a
+/// model without wraps, which so runs exactly this).
+fn straight_paths(
+    model: &Model,
+    q: &[f64],
+    qd: &[f64],
+    dws: &mut DynamicsWorkspace,
+    pws: &mut PathWorkspace,
+) -> Result<(), PathError> {
     dws.check_model(model)?;
     let nc = dws.n_coordinates();
     dim("q", q.len(), nc)?;
@@ -685,7 +701,6 @@ pub fn muscle_paths(
         products,
         slot_products,
         moving_reduced,
-        wrapped,
         ..
     } = pws;
     let full = *full_moment_arms || reduced.is_none();
@@ -728,17 +743,6 @@ pub fn muscle_paths(
             slot_wrench,
         );
     }
-    // Wrapped paths replace their straight lengths, point forces and slot wrenches.
-    if let Some(wm) = wrapped.as_mut() {
-        wm.apply(
-            dws,
-            point_ground,
-            point_active,
-            length,
-            point_force,
-            slot_wrench,
-        );
-    }
     // Moving-point terms (the point slides on its body), in muscle and path order.
     let mut terms = moving_generalized.iter_mut();
     for sp in special.iter() {
@@ -776,9 +780,6 @@ pub fn muscle_paths(
                 arm_value[column] += v * g;
             }
         }
-        if let Some(wm) = wrapped.as_mut() {
-            wm.reduced_moment_arms(q, muscles, arm_columns, arm_value);
-        }
         // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order.
         lengthening_speed.fill(0.0);
         let stored = moment_arm_reduced.as_mut_slice();
@@ -808,11 +809,6 @@ pub fn muscle_paths(
                 let c = moving[t].1;
                 moment_arm[(m, c)] += moving_generalized[t];
             }
-            if let Some(wm) = wrapped.as_mut()
-                && wm.wraps(m)
-            {
-                wm.full_moment_arms(q, m, &mm.coordinates, moment_arm);
-            }
             if reduced.is_none() {
                 let mut speed = 0.0;
                 for &c in &mm.coordinates {
@@ -823,6 +819,82 @@ pub fn muscle_paths(
         }
     }
     Ok(())
+}
+
+/// Replaces the wrapped muscles' straight results by their wrapped ones (after
+/// [`straight_paths`], at the same state).
+#[cold]
+#[inline(never)]
+fn wrap_paths(q: &[f64], qd: &[f64], dws: &DynamicsWorkspace, pws: &mut PathWorkspace) {
+    let full = pws.full_moment_arms || pws.reduced.is_none();
+    let PathWorkspace {
+        muscles,
+        points,
+        special,
+        length,
+        lengthening_speed,
+        moment_arm,
+        moment_arm_reduced,
+        reduced,
+        point_ground,
+        point_active,
+        point_force,
+        slot_wrench,
+        moving_generalized,
+        arm_columns,
+        wrapped,
+        ..
+    } = pws;
+    let Some(wm) = wrapped.as_mut() else { return };
+    wm.finish(
+        WrapOutputs {
+            length,
+            lengthening_speed,
+            moment_arm,
+            moment_arm_reduced,
+            point_force,
+            slot_wrench,
+            moving_generalized,
+        },
+        WrapStructure {
+            muscles,
+            points,
+            special,
+            arm_columns,
+            point_ground,
+            point_active,
+            reduced: reduced.is_some(),
+            full,
+        },
+        dws,
+        q,
+        qd,
+    );
+}
+
+/// What [`WrappedMuscles::finish`] overwrites for the wrapped muscles.
+struct WrapOutputs<'a> {
+    length: &'a mut [f64],
+    lengthening_speed: &'a mut [f64],
+    moment_arm: &'a mut DMatrix<f64>,
+    moment_arm_reduced: &'a mut DMatrix<f64>,
+    point_force: &'a mut [Vector3<f64>],
+    slot_wrench: &'a mut [SpatialForce],
+    moving_generalized: &'a mut [f64],
+}
+
+/// The path structure and point positions [`WrappedMuscles::finish`] reads.
+struct WrapStructure<'a> {
+    muscles: &'a [MuscleModel],
+    points: &'a [PointModel],
+    special: &'a [SpecialPoint],
+    arm_columns: &'a [ArmColumn],
+    point_ground: &'a [Vector3<f64>],
+    point_active: &'a [bool],
+    /// Whether the reduced moment arms are computed.
+    reduced: bool,
+    /// Whether the full moment arms are computed.
+    full: bool,
 }
 
 /// One muscle's path from its points' ground positions and activity: fills their unit-tension
@@ -927,8 +999,6 @@ struct WrappedMuscle {
 #[derive(Debug, Clone)]
 struct WrappedMuscles {
     muscles: Vec<WrappedMuscle>,
-    /// Index into `muscles` of each model muscle, if it wraps.
-    of_muscle: Vec<Option<usize>>,
     /// Kinematics at the displaced states.
     dws: DynamicsWorkspace,
     q: Vec<f64>,
@@ -949,7 +1019,6 @@ impl WrappedMuscles {
         coupling: Option<&Coupling>,
     ) -> Result<Self, PathError> {
         let mut wrapped = Vec::new();
-        let mut of_muscle = vec![None; model.muscles.len()];
         let (mut max_points, mut max_wraps) = (0, 0);
         for (m, (mu, mm)) in model.muscles.iter().zip(muscles).enumerate() {
             let wraps: Vec<_> = model.wrapping.of_muscle(m).collect();
@@ -1011,7 +1080,6 @@ impl WrappedMuscles {
                 .collect::<Vec<_>>();
             max_points = max_points.max(points.len());
             max_wraps = max_wraps.max(inputs.len());
-            of_muscle[m] = Some(wrapped.len());
             wrapped.push(WrappedMuscle {
                 muscle: m,
                 first_point: mm.first_point,
@@ -1035,7 +1103,6 @@ impl WrappedMuscles {
         };
         Ok(WrappedMuscles {
             muscles: wrapped,
-            of_muscle,
             dws: dws.clone(),
             q: vec![0.0; dws.n_coordinates()],
             ground: vec![Vector3::zeros(); max_points],
@@ -1043,11 +1110,6 @@ impl WrappedMuscles {
             path: WrappedPath::with_capacity(max_points, max_wraps),
             directions,
         })
-    }
-
-    /// Whether model muscle `m` wraps.
-    fn wraps(&self, m: usize) -> bool {
-        self.of_muscle[m].is_some()
     }
 
     /// The wrapped lengths, point forces and slot wrenches at the kinematics of `dws`, from the
@@ -1100,36 +1162,69 @@ impl WrappedMuscles {
         }
     }
 
-    /// Overwrites the reduced moment arms of the wrapped muscles by central differences.
-    fn reduced_moment_arms(
+    /// Replaces the wrapped muscles' straight results by their wrapped ones: lengths, point
+    /// forces, slot wrenches and moving-point terms from the wrapped path, moment arms (reduced,
+    /// full, as computed for all muscles) by central differences, and speeds `−R q̇`.
+    fn finish(
         &mut self,
+        out: WrapOutputs,
+        st: WrapStructure,
+        dws: &DynamicsWorkspace,
         q: &[f64],
-        muscles: &[MuscleModel],
-        arm_columns: &[ArmColumn],
-        arm_value: &mut [f64],
+        qd: &[f64],
     ) {
+        self.apply(
+            dws,
+            st.point_ground,
+            st.point_active,
+            out.length,
+            out.point_force,
+            out.slot_wrench,
+        );
         for k in 0..self.muscles.len() {
             let m = self.muscles[k].muscle;
-            for c in muscles[m].arm_columns.clone() {
-                let r = arm_columns[c].reduced;
-                let direction = std::mem::take(&mut self.directions[r]);
-                arm_value[c] = self.difference(k, q, &direction);
-                self.directions[r] = direction;
+            let mm = &st.muscles[m];
+            // Moving-point terms with the wrapped path's point forces.
+            let mut t = mm.moving.start;
+            for sp in &st.special[mm.special.clone()] {
+                if let SpecialKind::Moving {
+                    functions,
+                    coordinates,
+                } = &sp.kind
+                {
+                    let r = &dws.x_ground_body[st.points[sp.point].body as usize].rotation;
+                    for i in 0..3 {
+                        let slope = functions[i].eval(q[coordinates[i]]).1;
+                        out.moving_generalized[t] =
+                            out.point_force[sp.point].dot(&r.column(i)) * slope;
+                        t += 1;
+                    }
+                }
             }
-        }
-    }
-
-    /// Overwrites muscle `m`'s full moment arms about `coordinates` by central differences.
-    fn full_moment_arms(
-        &mut self,
-        q: &[f64],
-        m: usize,
-        coordinates: &[usize],
-        moment_arm: &mut DMatrix<f64>,
-    ) {
-        let Some(k) = self.of_muscle[m] else { return };
-        for &c in coordinates {
-            moment_arm[(m, c)] = self.difference(k, q, &[(c, 1.0)]);
+            if st.reduced {
+                let stored = out.moment_arm_reduced.as_mut_slice();
+                let mut speed = 0.0;
+                for c in mm.arm_columns.clone() {
+                    let column = st.arm_columns[c];
+                    let direction = std::mem::take(&mut self.directions[column.reduced]);
+                    let a = self.difference(k, q, &direction);
+                    self.directions[column.reduced] = direction;
+                    stored[column.store as usize] = a;
+                    speed -= a * qd[column.full as usize];
+                }
+                out.lengthening_speed[m] = speed;
+            }
+            if st.full {
+                let mut speed = 0.0;
+                for &c in &mm.coordinates {
+                    let a = self.difference(k, q, &[(c, 1.0)]);
+                    out.moment_arm[(m, c)] = a;
+                    speed -= a * qd[c];
+                }
+                if !st.reduced {
+                    out.lengthening_speed[m] = speed;
+                }
+            }
         }
     }
 
