@@ -21,7 +21,7 @@
 //! for the joint reactions ([`PathWorkspace::add_muscle_wrenches`]).
 //!
 //! A muscle whose path has wraps (`Model::wrapping`) takes its length from
-//! [`wrapped_path`](crate::muscle::wrap::wrapped_path) (OpenSim 4.6's wrapping), its point forces
+//! [`wrapped_path`] (OpenSim 4.6's wrapping), its point forces
 //! and unit wrenches from the straight parts of that path (a tangent point's pull on its surface's
 //! body), and its moment arms from the central difference of that length
 //! ([`WRAP_DIFFERENCE_STEP`]): OpenSim's wrapped length is not stationary in its tangent points,
