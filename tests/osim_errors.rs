@@ -636,6 +636,7 @@ fn wrap_objects_and_path_wraps_are_read_and_unsupported_ones_named() {
     // Ignored: surfaces and path wraps left out and listed.
     let options = ReadOptions {
         ignore_wrapping: true,
+        ..Default::default()
     };
     let (m, report) = read_osim_str_with(&torus, "w.osim", &options).unwrap();
     assert!(m.wrapping.surfaces.is_empty());

@@ -238,6 +238,7 @@ fn arm26_reads_without_wrapping_and_matches_its_tables() {
     let text = std::fs::read_to_string(&path).unwrap();
     let options = ReadOptions {
         ignore_wrapping: true,
+        ..Default::default()
     };
     let (m, report) =
         read_osim_str_with(&text, "arm26.osim", &options).unwrap_or_else(|e| panic!("{e}"));
@@ -297,6 +298,7 @@ fn mobl_arms_without_wrapping_names_its_first_ligament() {
     let text = std::fs::read_to_string(&path).unwrap();
     let options = ReadOptions {
         ignore_wrapping: true,
+        ..Default::default()
     };
     let e = read_osim_str_with(&text, "MOBL_ARMS_41.osim", &options).unwrap_err();
     let OsimError::Unsupported { site, .. } = &e else {
@@ -315,6 +317,7 @@ fn mobl_arms_without_ligaments_and_limit_forces_matches_its_tables() {
     let text = without(&without(&text, "Ligament"), "CoordinateLimitForce");
     let options = ReadOptions {
         ignore_wrapping: true,
+        ..Default::default()
     };
     let (m, report) = read_osim_str_with(&text, "MOBL_ARMS_41 (edited).osim", &options)
         .unwrap_or_else(|e| panic!("{e}"));

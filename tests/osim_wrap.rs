@@ -18,6 +18,7 @@ fn arm26() -> (Model, Model) {
     let wrapped = read_osim_file(&path).unwrap();
     let options = ReadOptions {
         ignore_wrapping: true,
+        ..Default::default()
     };
     let straight = read_osim_file_with(&path, &options).unwrap().0;
     (wrapped, straight)

@@ -6,6 +6,7 @@
 //! `x_a_b` is the pose of frame `b` expressed in frame `a` (so `p_a = x_a_b * p_b`).
 
 pub mod anthropometry;
+pub mod elbow;
 pub mod function;
 pub mod osim;
 pub mod packaged;

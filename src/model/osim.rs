@@ -181,12 +181,23 @@ pub enum OsimError {
 
 /// Options of the reader.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct ReadOptions {
+pub struct ReadOptions<'a> {
+    /// Read only these forces of the `ForceSet` (by name; each must exist), leaving out the
+    /// others, listed in the [`ReadReport`], whatever their type; wrap objects of a type the
+    /// reader does not support are then left out too (listed) unless a selected path wraps over
+    /// one, which is the error. For a sub-model such as the 7 elbow muscles of MoBL-ARMS 41.
+    pub only_forces: Option<&'a [&'a str]>,
     /// Read models by leaving out their wrapping surfaces (`WrapObjectSet` entries, `PathWrap`s),
     /// listed in the [`ReadReport`]: muscle paths then run straight between their points, so
     /// lengths and moment arms differ from OpenSim's where a path wraps. Off by default: the
     /// supported surfaces are then read and wrapped over, and others are errors.
     pub ignore_wrapping: bool,
+}
+
+/// The reader's options as the context keeps them.
+struct Options {
+    ignore_wrapping: bool,
+    only_forces: Option<Vec<String>>,
 }
 
 /// An element the reader knows and deliberately did not use.
@@ -237,6 +248,9 @@ mod reason {
     pub const NOT_ENFORCED: &str = "isEnforced is false: no constraint";
     pub const INACTIVE_WRAP: &str = "PathWrap not active";
     pub const WRAP_IGNORED: &str = "wrapping ignored (ReadOptions::ignore_wrapping)";
+    pub const NOT_SELECTED: &str = "force not selected (ReadOptions::only_forces)";
+    pub const UNSUPPORTED_UNSELECTED: &str =
+        "wrap object type not supported; no selected path wraps over it";
     pub const MUSCLE_UNUSED: &str =
         "muscle property unused by the rigid-tendon model (curve shape, tendon, initial state)";
     pub const INITIAL_SPEED: &str = "initial speed (the simulator sets its own state)";
@@ -285,7 +299,13 @@ pub fn read_osim_str_with(
         }
     })?;
     let mut ctx = Ctx {
-        options: *options,
+        options: Options {
+            ignore_wrapping: options.ignore_wrapping,
+            only_forces: options
+                .only_forces
+                .map(|f| f.iter().map(|n| n.to_string()).collect()),
+        },
+        unsupported_surfaces: Vec::new(),
         report: ReadReport::default(),
         surfaces: Vec::new(),
     };
@@ -297,10 +317,13 @@ pub fn read_osim_str_with(
 
 /// State shared while reading one document.
 struct Ctx {
-    options: ReadOptions,
+    options: Options,
     report: ReadReport,
     /// Wrap objects read so far, with the name of the body they are on.
     surfaces: Vec<wrap::RawSurface>,
+    /// Wrap objects of unsupported types left out while forces are selected, with the error a
+    /// selected path that wraps over one gets.
+    unsupported_surfaces: Vec<(String, OsimError)>,
 }
 
 impl Ctx {
@@ -445,6 +468,7 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         path_wraps,
         &tree,
         model_el,
+        &mut ctx.unsupported_surfaces,
     )?;
     Ok(Model {
         name: model_el.name().to_string(),
@@ -539,7 +563,18 @@ fn wrap_object_set(set: El, ctx: &mut Ctx, owner: Option<&str>) -> Result<(), Os
                              wrapping",
                         ));
                     };
-                    let surface = wrap::read_surface(w, ctx)?;
+                    let surface = match wrap::read_surface(w, ctx) {
+                        Ok(s) => s,
+                        Err(e)
+                            if ctx.options.only_forces.is_some()
+                                && !wrap::is_supported(w.tag()) =>
+                        {
+                            ctx.skip(w, reason::UNSUPPORTED_UNSELECTED);
+                            ctx.unsupported_surfaces.push((w.name().to_string(), e));
+                            continue;
+                        }
+                        Err(e) => return Err(e),
+                    };
                     if ctx.surfaces.iter().any(|s| s.name == surface.name) {
                         return Err(w.invalid("a second wrap object with this name"));
                     }

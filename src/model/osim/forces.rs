@@ -31,6 +31,12 @@ pub(super) fn read_forces(
         match c.tag() {
             "objects" => {
                 for f in c.children() {
+                    if let Some(selected) = &ctx.options.only_forces
+                        && !selected.iter().any(|n| n == f.name())
+                    {
+                        ctx.skip(f, reason::NOT_SELECTED);
+                        continue;
+                    }
                     if !applies_force(f)? {
                         ctx.skip(f, reason::NO_FORCE);
                         continue;
@@ -65,6 +71,15 @@ pub(super) fn read_forces(
             "groups" => skip_groups(c, ctx)?,
             _ => return Err(c.unsupported("unknown element in <ForceSet>")),
         }
+    }
+    if let Some(selected) = &ctx.options.only_forces
+        && let Some(missing) = selected.iter().find(|n| {
+            !muscles.iter().any(|m| &m.name == *n) && !bushings.iter().any(|b| &b.name == *n)
+        })
+    {
+        return Err(set.invalid(format!(
+            "the selected force \"{missing}\" is not in the ForceSet (or applies no force)"
+        )));
     }
     Ok(ForceSet {
         muscles,

@@ -27,10 +27,15 @@ pub(super) struct ReadSurface {
     pub surface: WrapSurface,
 }
 
+/// Whether the reader reads wrap objects of this element type.
+pub(super) fn is_supported(tag: &str) -> bool {
+    matches!(tag, "WrapCylinder" | "WrapSphere" | "WrapEllipsoid")
+}
+
 /// One entry of a `WrapObjectSet`.
 pub(super) fn read_surface(w: El, ctx: &mut Ctx) -> Result<ReadSurface, OsimError> {
     let tag = w.tag();
-    if !matches!(tag, "WrapCylinder" | "WrapSphere" | "WrapEllipsoid") {
+    if !is_supported(tag) {
         return Err(w.unsupported(
             "this wrap object type is not supported (WrapCylinder, WrapSphere and WrapEllipsoid \
              are); ReadOptions::ignore_wrapping reads the model without wrapping",
@@ -191,6 +196,7 @@ pub(super) fn resolve(
     raw_wraps: Vec<RawPathWrap>,
     tree: &Tree,
     model_el: El,
+    unsupported: &mut Vec<(String, OsimError)>,
 ) -> Result<Wrapping, OsimError> {
     let mut surfaces = Vec::with_capacity(raw.len());
     for r in raw {
@@ -207,14 +213,17 @@ pub(super) fn resolve(
     }
     let mut path_wraps = Vec::with_capacity(raw_wraps.len());
     for w in raw_wraps {
-        let surface = surfaces
-            .iter()
-            .position(|s| s.name == w.surface_name)
-            .ok_or_else(|| OsimError::UnresolvedSocket {
+        let Some(surface) = surfaces.iter().position(|s| s.name == w.surface_name) else {
+            // A surface of an unsupported type: its own error.
+            if let Some(k) = unsupported.iter().position(|u| u.0 == w.surface_name) {
+                return Err(unsupported.swap_remove(k).1);
+            }
+            return Err(OsimError::UnresolvedSocket {
                 site: w.site.clone(),
                 path: w.surface_name.clone(),
                 target: "wrap object",
-            })?;
+            });
+        };
         let n = w.n_points as i32;
         if w.wrap.range.iter().any(|&r| r > n)
             || (w.wrap.range[0] >= 1 && w.wrap.range[1] >= 1 && w.wrap.range[0] > w.wrap.range[1])
