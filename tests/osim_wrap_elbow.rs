@@ -24,7 +24,7 @@ fn seven_muscle_elbow_lengths_and_moment_arms_over_flexion() {
     let q0: Vec<f64> = model.coordinates.iter().map(|c| c.default_value).collect();
     let qd = vec![0.0; q0.len()];
     let h = 1e-5;
-    let mut length_at = |x: f64, ws: &mut DynamicsWorkspace, pws: &mut PathWorkspace| {
+    let length_at = |x: f64, ws: &mut DynamicsWorkspace, pws: &mut PathWorkspace| {
         let mut q = q0.clone();
         q[elbow] = x;
         muscle_paths(&model, &q, &qd, ws, pws).unwrap();
