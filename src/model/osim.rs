@@ -14,9 +14,12 @@
 //! display-only elements (geometry, colours), markers, object groups, metadata, forces and
 //! constraints that are switched off (`appliesForce`/`isEnforced` false), and muscle properties
 //! the core's rigid-tendon muscle has no use for (Millard/Thelen curve shapes, tendon
-//! compliance, initial states). Wrapping surfaces are an error unless
-//! [`ReadOptions::ignore_wrapping`] is set; `CoordinateLimitForce`, `Ligament`, other joint
-//! types and other constraints are errors.
+//! compliance, initial states). Wrapping surfaces (`WrapCylinder`, `WrapSphere`,
+//! `WrapEllipsoid` in the `WrapObjectSet`s of bodies and ground) and each path's `PathWrapSet`
+//! are read into [`Model::wrapping`](super::Model::wrapping); `WrapTorus`, the `axial` method
+//! and wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a
+//! model without any wrapping. `CoordinateLimitForce`, `Ligament`, other joint types and other
+//! constraints are errors.
 //!
 //! Semantics follow OpenSim 4 (opensim-core and Simbody sources):
 //! * `PhysicalOffsetFrame` `orientation` is a body-fixed x-y-z rotation sequence,
@@ -51,6 +54,7 @@ mod forces;
 mod frames;
 mod functions;
 mod joints;
+mod wrap;
 mod xml;
 
 use std::fmt;
@@ -177,12 +181,23 @@ pub enum OsimError {
 
 /// Options of the reader.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct ReadOptions {
-    /// Read models with wrapping surfaces (`WrapObjectSet` entries, `PathWrap`s) by leaving
-    /// them out, listed in the [`ReadReport`]: muscle paths then run straight between their
-    /// points, so lengths and moment arms differ from OpenSim's where a path wraps. Off by
-    /// default: wrapping is then an error.
+pub struct ReadOptions<'a> {
+    /// Read only these forces of the `ForceSet` (by name; each must exist), leaving out the
+    /// others, listed in the [`ReadReport`], whatever their type; wrap objects of a type the
+    /// reader does not support are then left out too (listed) unless a selected path wraps over
+    /// one, which is the error. For a sub-model such as the 7 elbow muscles of MoBL-ARMS 41.
+    pub only_forces: Option<&'a [&'a str]>,
+    /// Read models by leaving out their wrapping surfaces (`WrapObjectSet` entries, `PathWrap`s),
+    /// listed in the [`ReadReport`]: muscle paths then run straight between their points, so
+    /// lengths and moment arms differ from OpenSim's where a path wraps. Off by default: the
+    /// supported surfaces are then read and wrapped over, and others are errors.
     pub ignore_wrapping: bool,
+}
+
+/// The reader's options as the context keeps them.
+struct Options {
+    ignore_wrapping: bool,
+    only_forces: Option<Vec<String>>,
 }
 
 /// An element the reader knows and deliberately did not use.
@@ -231,8 +246,11 @@ mod reason {
     pub const GROUP: &str = "object group (naming only)";
     pub const NO_FORCE: &str = "appliesForce is false: applies no force";
     pub const NOT_ENFORCED: &str = "isEnforced is false: no constraint";
-    pub const INACTIVE_WRAP: &str = "wrap object not active";
+    pub const INACTIVE_WRAP: &str = "PathWrap not active";
     pub const WRAP_IGNORED: &str = "wrapping ignored (ReadOptions::ignore_wrapping)";
+    pub const NOT_SELECTED: &str = "force not selected (ReadOptions::only_forces)";
+    pub const UNSUPPORTED_UNSELECTED: &str =
+        "wrap object type not supported; no selected path wraps over it";
     pub const MUSCLE_UNUSED: &str =
         "muscle property unused by the rigid-tendon model (curve shape, tendon, initial state)";
     pub const INITIAL_SPEED: &str = "initial speed (the simulator sets its own state)";
@@ -281,8 +299,15 @@ pub fn read_osim_str_with(
         }
     })?;
     let mut ctx = Ctx {
-        options: *options,
+        options: Options {
+            ignore_wrapping: options.ignore_wrapping,
+            only_forces: options
+                .only_forces
+                .map(|f| f.iter().map(|n| n.to_string()).collect()),
+        },
+        unsupported_surfaces: Vec::new(),
         report: ReadReport::default(),
+        surfaces: Vec::new(),
     };
     let root = El::new(doc.root_element(), &src);
     let model_el = document_model(root)?;
@@ -292,8 +317,13 @@ pub fn read_osim_str_with(
 
 /// State shared while reading one document.
 struct Ctx {
-    options: ReadOptions,
+    options: Options,
     report: ReadReport,
+    /// Wrap objects read so far, with the name of the body they are on.
+    surfaces: Vec<wrap::RawSurface>,
+    /// Wrap objects of unsupported types left out while forces are selected, with the error a
+    /// selected path that wraps over one gets.
+    unsupported_surfaces: Vec<(String, OsimError)>,
 }
 
 impl Ctx {
@@ -421,10 +451,25 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         Some(c) => joints::read_constraints(c, &tree, ctx)?,
         None => Vec::new(),
     };
-    let (muscles, bushings) = match s.forces {
+    let forces::ForceSet {
+        muscles,
+        bushings,
+        path_wraps,
+    } = match s.forces {
         Some(f) => forces::read_forces(f, &frames, &tree, ctx)?,
-        None => (Vec::new(), Vec::new()),
+        None => forces::ForceSet {
+            muscles: Vec::new(),
+            bushings: Vec::new(),
+            path_wraps: Vec::new(),
+        },
     };
+    let wrapping = wrap::resolve(
+        std::mem::take(&mut ctx.surfaces),
+        path_wraps,
+        &tree,
+        model_el,
+        &mut ctx.unsupported_surfaces,
+    )?;
     Ok(Model {
         name: model_el.name().to_string(),
         bodies: tree.bodies,
@@ -433,6 +478,7 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         couplers,
         muscles,
         bushings,
+        wrapping,
         gravity: s.gravity.unwrap_or(Vector3::new(0.0, -9.80665, 0.0)),
     })
 }
@@ -499,13 +545,45 @@ fn skip_groups(groups: El, ctx: &mut Ctx) -> Result<(), OsimError> {
     Ok(())
 }
 
-/// A `WrapObjectSet`: empty, or its surfaces skipped under [`ReadOptions::ignore_wrapping`].
-fn wrap_object_set(set: El, ctx: &mut Ctx) -> Result<(), OsimError> {
+/// A `WrapObjectSet` of the body (or ground) `owner`, or of an offset frame (`None`): its
+/// surfaces are read into the context, skipped if wrapping is ignored.
+fn wrap_object_set(set: El, ctx: &mut Ctx, owner: Option<&str>) -> Result<(), OsimError> {
     for c in set.children() {
         match c.tag() {
             "objects" => {
                 for w in c.children() {
-                    wrap_entry(w, ctx, "wrapping surfaces")?;
+                    if ctx.options.ignore_wrapping {
+                        ctx.skip(w, reason::WRAP_IGNORED);
+                        continue;
+                    }
+                    let Some(owner) = owner else {
+                        return Err(w.unsupported(
+                            "wrap objects on an offset frame are not supported (put them on \
+                             the body); ReadOptions::ignore_wrapping reads the model without \
+                             wrapping",
+                        ));
+                    };
+                    let surface = match wrap::read_surface(w, ctx) {
+                        Ok(s) => s,
+                        Err(e)
+                            if ctx.options.only_forces.is_some()
+                                && !wrap::is_supported(w.tag()) =>
+                        {
+                            ctx.skip(w, reason::UNSUPPORTED_UNSELECTED);
+                            ctx.unsupported_surfaces.push((w.name().to_string(), e));
+                            continue;
+                        }
+                        Err(e) => return Err(e),
+                    };
+                    if ctx.surfaces.iter().any(|s| s.name == surface.name) {
+                        return Err(w.invalid("a second wrap object with this name"));
+                    }
+                    ctx.surfaces.push(wrap::RawSurface {
+                        name: surface.name,
+                        owner: owner.to_string(),
+                        line: w.line(),
+                        surface: surface.surface,
+                    });
                 }
             }
             "groups" => skip_groups(c, ctx)?,
@@ -513,24 +591,4 @@ fn wrap_object_set(set: El, ctx: &mut Ctx) -> Result<(), OsimError> {
         }
     }
     Ok(())
-}
-
-/// One wrapping surface or `PathWrap`: skipped if inactive or if wrapping is ignored, else
-/// an error.
-fn wrap_entry(w: El, ctx: &mut Ctx, what: &str) -> Result<(), OsimError> {
-    if let Some(active) = w.child("active")
-        && !active.bool()?
-    {
-        ctx.skip(w, reason::INACTIVE_WRAP);
-        return Ok(());
-    }
-    if ctx.options.ignore_wrapping {
-        ctx.skip(w, reason::WRAP_IGNORED);
-        Ok(())
-    } else {
-        Err(w.unsupported(format!(
-            "{what} are not supported; ReadOptions::ignore_wrapping reads the model without \
-             them (paths then run straight between their points)"
-        )))
-    }
 }

@@ -2,7 +2,7 @@
 //! `r_j = −∂l/∂q_j`, analytic from the point Jacobians.
 //!
 //! A path is the polyline through its active points (a `ConditionalPathPoint` is active while its
-//! coordinate is inside its range, bounds included, as OpenSim tests it; a `MovingPathPoint`'s
+//! coordinate is inside its range widened by 1e-5, as OpenSim tests it; a `MovingPathPoint`'s
 //! location is a function of coordinates). With `u_k` the unit vector from active point k to
 //! k+1, a unit tension pulls point k with `f_k = u_k − u_{k−1}`, and by virtual work
 //! `−∂l/∂q_j = Σ_k f_k · ∂p_k/∂q_j`. The forces on the points of one body add up to a wrench;
@@ -19,6 +19,15 @@
 //!
 //! The same unit wrenches, scaled by the muscle tensions, are the muscles' loads on the bodies
 //! for the joint reactions ([`PathWorkspace::add_muscle_wrenches`]).
+//!
+//! A muscle whose path has wraps (`Model::wrapping`) takes its length from
+//! [`wrapped_path`] (OpenSim 4.6's wrapping), its point forces
+//! and unit wrenches from the straight parts of that path (a tangent point's pull on its surface's
+//! body), and its moment arms from the central difference of that length
+//! ([`WRAP_DIFFERENCE_STEP`]): OpenSim's wrapped length is not stationary in its tangent points,
+//! so virtual work at fixed tangent points would not be `−∂l/∂q`. For such a muscle
+//! `Jᵀ w + τ_moving = Rᵀ F` then holds only to that difference. A model without wraps (the neck)
+//! never enters this code.
 
 use nalgebra::{DMatrix, Vector3};
 use thiserror::Error;
@@ -27,7 +36,8 @@ use crate::dynamics::joint::AxisFunction;
 use crate::dynamics::kinematics::ensure_positions;
 use crate::dynamics::{Coupling, DynamicsError, DynamicsWorkspace};
 use crate::model::{Model, PathPointKind};
-use crate::spatial::{SpatialForce, SpatialMotion};
+use crate::muscle::wrap::{Vertex, WrapInput, WrappedPath, wrapped_path};
+use crate::spatial::{SpatialForce, SpatialMotion, Transform};
 
 /// Errors of the muscle path module.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -297,6 +307,8 @@ pub struct PathWorkspace {
     /// Generalized force per newton of tension of each moving-point term (m or 1): the part of
     /// the moment arm that is not a load on a body (the point slides on its body).
     pub moving_generalized: Vec<f64>,
+    /// The muscles whose paths wrap (none for the neck, which then never enters this code).
+    wrapped: Option<Box<WrappedMuscles>>,
 }
 
 impl PathWorkspace {
@@ -397,6 +409,14 @@ impl PathWorkspace {
                     body: index_u32(p.body),
                     slot: index_u32(first_slot + slot),
                 });
+            }
+            // The bodies of the surfaces the path wraps over carry its tangent points.
+            let m_index = muscles.len();
+            for w in model.wrapping.of_muscle(m_index) {
+                let b = model.wrapping.surfaces[w.surface].body;
+                if !bodies.contains(&b) {
+                    bodies.push(b);
+                }
             }
             let mut spanned = Vec::new();
             for (j, joint) in dws.joints.iter().enumerate() {
@@ -516,6 +536,13 @@ impl PathWorkspace {
                 mm.products = first_product..products.len();
             }
         }
+        let wrapped = if model.wrapping.is_empty() {
+            None
+        } else {
+            Some(Box::new(WrappedMuscles::new(
+                model, dws, &muscles, &points, &slot_body, coupling,
+            )?))
+        };
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
         let slot_muscle = muscles
             .iter()
@@ -546,6 +573,7 @@ impl PathWorkspace {
             slot_wrench: vec![SpatialForce::zero(); ns],
             moving_generalized: vec![0.0; moving.len()],
             moving,
+            wrapped,
         })
     }
 
@@ -629,6 +657,22 @@ pub fn muscle_paths(
     dws: &mut DynamicsWorkspace,
     pws: &mut PathWorkspace,
 ) -> Result<(), PathError> {
+    straight_paths(model, q, qd, dws, pws)?;
+    if pws.wrapped.is_some() {
+        wrap_paths(q, qd, dws, pws);
+    }
+    Ok(())
+}
+
+/// Every muscle's path as the polyline through its active points (all of [`muscle_paths`] for a
+/// model without wraps, which so runs exactly this).
+fn straight_paths(
+    model: &Model,
+    q: &[f64],
+    qd: &[f64],
+    dws: &mut DynamicsWorkspace,
+    pws: &mut PathWorkspace,
+) -> Result<(), PathError> {
     dws.check_model(model)?;
     let nc = dws.n_coordinates();
     dim("q", q.len(), nc)?;
@@ -672,8 +716,7 @@ pub fn muscle_paths(
     for sp in special.iter() {
         match &sp.kind {
             SpecialKind::Conditional { coordinate, range } => {
-                let v = q[*coordinate];
-                point_active[sp.point] = v >= range[0] && v <= range[1];
+                point_active[sp.point] = conditional_active(q[*coordinate], range);
             }
             SpecialKind::Moving {
                 functions,
@@ -778,6 +821,82 @@ pub fn muscle_paths(
     Ok(())
 }
 
+/// Replaces the wrapped muscles' straight results by their wrapped ones (after
+/// [`straight_paths`], at the same state).
+#[cold]
+#[inline(never)]
+fn wrap_paths(q: &[f64], qd: &[f64], dws: &DynamicsWorkspace, pws: &mut PathWorkspace) {
+    let full = pws.full_moment_arms || pws.reduced.is_none();
+    let PathWorkspace {
+        muscles,
+        points,
+        special,
+        length,
+        lengthening_speed,
+        moment_arm,
+        moment_arm_reduced,
+        reduced,
+        point_ground,
+        point_active,
+        point_force,
+        slot_wrench,
+        moving_generalized,
+        arm_columns,
+        wrapped,
+        ..
+    } = pws;
+    let Some(wm) = wrapped.as_mut() else { return };
+    wm.finish(
+        WrapOutputs {
+            length,
+            lengthening_speed,
+            moment_arm,
+            moment_arm_reduced,
+            point_force,
+            slot_wrench,
+            moving_generalized,
+        },
+        WrapStructure {
+            muscles,
+            points,
+            special,
+            arm_columns,
+            point_ground,
+            point_active,
+            reduced: reduced.is_some(),
+            full,
+        },
+        dws,
+        q,
+        qd,
+    );
+}
+
+/// What [`WrappedMuscles::finish`] overwrites for the wrapped muscles.
+struct WrapOutputs<'a> {
+    length: &'a mut [f64],
+    lengthening_speed: &'a mut [f64],
+    moment_arm: &'a mut DMatrix<f64>,
+    moment_arm_reduced: &'a mut DMatrix<f64>,
+    point_force: &'a mut [Vector3<f64>],
+    slot_wrench: &'a mut [SpatialForce],
+    moving_generalized: &'a mut [f64],
+}
+
+/// The path structure and point positions [`WrappedMuscles::finish`] reads.
+struct WrapStructure<'a> {
+    muscles: &'a [MuscleModel],
+    points: &'a [PointModel],
+    special: &'a [SpecialPoint],
+    arm_columns: &'a [ArmColumn],
+    point_ground: &'a [Vector3<f64>],
+    point_active: &'a [bool],
+    /// Whether the reduced moment arms are computed.
+    reduced: bool,
+    /// Whether the full moment arms are computed.
+    full: bool,
+}
+
 /// One muscle's path from its points' ground positions and activity: fills their unit-tension
 /// forces, adds each active point's wrench to its body slot in `slots` (all muscles' slots,
 /// zeroed by the caller),
@@ -830,4 +949,344 @@ fn path_points(
 fn add_point_force(w: &mut SpatialForce, p: &Vector3<f64>, f: &Vector3<f64>) {
     w.angular += p.cross(f);
     w.linear += f;
+}
+
+/// OpenSim's test of a `ConditionalPathPoint`: active while the coordinate is within its range,
+/// widened by 1e-5 (rad or m) at both ends.
+fn conditional_active(value: f64, range: &[f64; 2]) -> bool {
+    value >= range[0] - 1e-5 && value <= range[1] + 1e-5
+}
+
+/// Step of the central differences that give a wrapped path's moment arms (rad or m).
+///
+/// A wrapped length is OpenSim's, and OpenSim's is not stationary in its tangent points (the
+/// cylinder's are slid by a heuristic, the ellipsoid's converge to a tolerance, the ellipsoid's
+/// curve is a polyline), so the virtual work of the tension at fixed tangent points (OpenSim's
+/// `computeMomentArm`) is not `−∂l/∂q`; the difference `−(l(q + h) − l(q − h))/2h` is, to
+/// O(h²) and the round-off of l over h (about 1e-10 m for the arm models).
+pub const WRAP_DIFFERENCE_STEP: f64 = 1e-6;
+
+/// A path point of a wrapped muscle, as the differences re-evaluate it.
+#[derive(Debug, Clone)]
+struct WrapPoint {
+    body: usize,
+    /// Its flat slot.
+    slot: usize,
+    location: Vector3<f64>,
+    kind: Option<SpecialKind>,
+}
+
+/// One muscle whose path has wraps.
+#[derive(Debug, Clone)]
+struct WrappedMuscle {
+    muscle: usize,
+    /// Its first point in the flat point arrays.
+    first_point: usize,
+    points: Vec<WrapPoint>,
+    /// Body and surface pose in the body of each wrap, in `PathWrapSet` order.
+    wrap_frames: Vec<(usize, Transform)>,
+    /// The wraps with their surfaces' poses in ground, updated per evaluation.
+    inputs: Vec<WrapInput>,
+    /// Flat slot of each wrap's body.
+    wrap_slots: Vec<usize>,
+    /// Its slots in the flat slot arrays.
+    slots: std::ops::Range<usize>,
+    /// The path at the state of the last [`muscle_paths`].
+    path: WrappedPath,
+}
+
+/// The wrapped muscles of a model, with what their moment-arm differences need.
+#[derive(Debug, Clone)]
+struct WrappedMuscles {
+    muscles: Vec<WrappedMuscle>,
+    /// Kinematics at the displaced states.
+    dws: DynamicsWorkspace,
+    q: Vec<f64>,
+    ground: Vec<Vector3<f64>>,
+    active: Vec<bool>,
+    path: WrappedPath,
+    /// Per reduced coordinate, its column of the coupling: (full coordinate, C entry).
+    directions: Vec<Vec<(usize, f64)>>,
+}
+
+impl WrappedMuscles {
+    fn new(
+        model: &Model,
+        dws: &DynamicsWorkspace,
+        muscles: &[MuscleModel],
+        points: &[PointModel],
+        slot_body: &[usize],
+        coupling: Option<&Coupling>,
+    ) -> Result<Self, PathError> {
+        let mut wrapped = Vec::new();
+        let (mut max_points, mut max_wraps) = (0, 0);
+        for (m, (mu, mm)) in model.muscles.iter().zip(muscles).enumerate() {
+            let wraps: Vec<_> = model.wrapping.of_muscle(m).collect();
+            if wraps.is_empty() {
+                continue;
+            }
+            let slots = mm.first_slot..mm.first_slot + mm.n_slots;
+            let mut wrap_frames = Vec::new();
+            let mut inputs = Vec::new();
+            let mut wrap_slots = Vec::new();
+            for w in wraps {
+                let s = &model.wrapping.surfaces[w.surface];
+                let x_body_surface = Transform::from_isometry(&s.x_body_surface);
+                wrap_frames.push((s.body, x_body_surface));
+                let slot = slots
+                    .clone()
+                    .find(|&k| slot_body[k] == s.body)
+                    .expect("every wrap body has a slot");
+                wrap_slots.push(slot);
+                inputs.push(WrapInput {
+                    surface: w.surface,
+                    shape: s.shape,
+                    quadrant: s.quadrant,
+                    method: w.method,
+                    range: w.range,
+                    active: s.active,
+                    x_ground_surface: Transform::identity(),
+                });
+            }
+            let points = mu
+                .path
+                .iter()
+                .enumerate()
+                .map(|(j, p)| WrapPoint {
+                    body: p.body,
+                    slot: points[mm.first_point + j].slot as usize,
+                    location: p.location,
+                    kind: match &p.kind {
+                        PathPointKind::Fixed => None,
+                        PathPointKind::Conditional { coordinate, range } => {
+                            Some(SpecialKind::Conditional {
+                                coordinate: *coordinate,
+                                range: *range,
+                            })
+                        }
+                        PathPointKind::Moving {
+                            location,
+                            coordinates,
+                        } => Some(SpecialKind::Moving {
+                            functions: [
+                                AxisFunction::new(&location[0]),
+                                AxisFunction::new(&location[1]),
+                                AxisFunction::new(&location[2]),
+                            ],
+                            coordinates: *coordinates,
+                        }),
+                    },
+                })
+                .collect::<Vec<_>>();
+            max_points = max_points.max(points.len());
+            max_wraps = max_wraps.max(inputs.len());
+            wrapped.push(WrappedMuscle {
+                muscle: m,
+                first_point: mm.first_point,
+                path: WrappedPath::with_capacity(points.len(), inputs.len()),
+                points,
+                wrap_frames,
+                inputs,
+                wrap_slots,
+                slots,
+            });
+        }
+        let directions = match coupling {
+            Some(cp) => {
+                let mut d = vec![Vec::new(); cp.n_reduced()];
+                for &(i, r, v) in &cp.entries {
+                    d[r].push((i, v));
+                }
+                d
+            }
+            None => Vec::new(),
+        };
+        Ok(WrappedMuscles {
+            muscles: wrapped,
+            dws: dws.clone(),
+            q: vec![0.0; dws.n_coordinates()],
+            ground: vec![Vector3::zeros(); max_points],
+            active: vec![true; max_points],
+            path: WrappedPath::with_capacity(max_points, max_wraps),
+            directions,
+        })
+    }
+
+    /// The wrapped lengths, point forces and slot wrenches at the kinematics of `dws`, from the
+    /// points' ground positions and activity.
+    fn apply(
+        &mut self,
+        dws: &DynamicsWorkspace,
+        point_ground: &[Vector3<f64>],
+        point_active: &[bool],
+        length: &mut [f64],
+        point_force: &mut [Vector3<f64>],
+        slot_wrench: &mut [SpatialForce],
+    ) {
+        for wm in &mut self.muscles {
+            set_surface_poses(&mut wm.inputs, &wm.wrap_frames, &dws.x_ground_body);
+            let pts = wm.first_point..wm.first_point + wm.points.len();
+            length[wm.muscle] = wrapped_path(
+                &point_ground[pts.clone()],
+                &point_active[pts.clone()],
+                &wm.inputs,
+                &mut wm.path,
+            );
+            // Unit tension pulls each vertex along its straight neighbours (none across a
+            // curve); a tangent point's pull is a load on its surface's body.
+            point_force[pts].fill(Vector3::zeros());
+            slot_wrench[wm.slots.clone()].fill(SpatialForce::zero());
+            let v = &wm.path.vertices;
+            let unit = |i: usize| {
+                let d = v[i + 1].1 - v[i].1;
+                let n = d.norm();
+                if n > 1e-12 { d / n } else { Vector3::zeros() }
+            };
+            for i in 0..v.len() {
+                let mut f = Vector3::zeros();
+                if i > 0 && !wm.path.is_curve(i - 1) {
+                    f -= unit(i - 1);
+                }
+                if i + 1 < v.len() && !wm.path.is_curve(i) {
+                    f += unit(i);
+                }
+                let slot = match v[i].0 {
+                    Vertex::Point(k) => {
+                        point_force[wm.first_point + k] = f;
+                        wm.points[k].slot
+                    }
+                    Vertex::Tangent { wrap, .. } => wm.wrap_slots[wrap],
+                };
+                add_point_force(&mut slot_wrench[slot], &v[i].1, &f);
+            }
+        }
+    }
+
+    /// Replaces the wrapped muscles' straight results by their wrapped ones: lengths, point
+    /// forces, slot wrenches and moving-point terms from the wrapped path, moment arms (reduced,
+    /// full, as computed for all muscles) by central differences, and speeds `−R q̇`.
+    fn finish(
+        &mut self,
+        out: WrapOutputs,
+        st: WrapStructure,
+        dws: &DynamicsWorkspace,
+        q: &[f64],
+        qd: &[f64],
+    ) {
+        self.apply(
+            dws,
+            st.point_ground,
+            st.point_active,
+            out.length,
+            out.point_force,
+            out.slot_wrench,
+        );
+        for k in 0..self.muscles.len() {
+            let m = self.muscles[k].muscle;
+            let mm = &st.muscles[m];
+            // Moving-point terms with the wrapped path's point forces.
+            let mut t = mm.moving.start;
+            for sp in &st.special[mm.special.clone()] {
+                if let SpecialKind::Moving {
+                    functions,
+                    coordinates,
+                } = &sp.kind
+                {
+                    let r = &dws.x_ground_body[st.points[sp.point].body as usize].rotation;
+                    for i in 0..3 {
+                        let slope = functions[i].eval(q[coordinates[i]]).1;
+                        out.moving_generalized[t] =
+                            out.point_force[sp.point].dot(&r.column(i)) * slope;
+                        t += 1;
+                    }
+                }
+            }
+            if st.reduced {
+                let stored = out.moment_arm_reduced.as_mut_slice();
+                let mut speed = 0.0;
+                for c in mm.arm_columns.clone() {
+                    let column = st.arm_columns[c];
+                    let direction = std::mem::take(&mut self.directions[column.reduced]);
+                    let a = self.difference(k, q, &direction);
+                    self.directions[column.reduced] = direction;
+                    stored[column.store as usize] = a;
+                    speed -= a * qd[column.full as usize];
+                }
+                out.lengthening_speed[m] = speed;
+            }
+            if st.full {
+                let mut speed = 0.0;
+                for &c in &mm.coordinates {
+                    let a = self.difference(k, q, &[(c, 1.0)]);
+                    out.moment_arm[(m, c)] = a;
+                    speed -= a * qd[c];
+                }
+                if !st.reduced {
+                    out.lengthening_speed[m] = speed;
+                }
+            }
+        }
+    }
+
+    /// `−(l(q + h·d) − l(q − h·d))/2h` for wrapped muscle `k` along direction `d` (full
+    /// coordinates, sparse).
+    fn difference(&mut self, k: usize, q: &[f64], direction: &[(usize, f64)]) -> f64 {
+        let h = WRAP_DIFFERENCE_STEP;
+        let plus = self.length_at(k, q, direction, h);
+        let minus = self.length_at(k, q, direction, -h);
+        -(plus - minus) / (2.0 * h)
+    }
+
+    /// Wrapped muscle `k`'s length at `q + step·d` (m).
+    fn length_at(&mut self, k: usize, q: &[f64], direction: &[(usize, f64)], step: f64) -> f64 {
+        self.q.copy_from_slice(q);
+        for &(i, v) in direction {
+            self.q[i] += step * v;
+        }
+        ensure_positions(&mut self.dws, &self.q);
+        let wm = &mut self.muscles[k];
+        let x = &self.dws.x_ground_body;
+        for (j, p) in wm.points.iter().enumerate() {
+            let (g, a) = point_at(p, x, &self.q);
+            self.ground[j] = g;
+            self.active[j] = a;
+        }
+        set_surface_poses(&mut wm.inputs, &wm.wrap_frames, x);
+        let n = wm.points.len();
+        wrapped_path(
+            &self.ground[..n],
+            &self.active[..n],
+            &wm.inputs,
+            &mut self.path,
+        )
+    }
+}
+
+/// Ground position (m) and activity of a path point at the kinematics `x` and coordinates `q`.
+fn point_at(p: &WrapPoint, x: &[Transform], q: &[f64]) -> (Vector3<f64>, bool) {
+    let xb = &x[p.body];
+    match &p.kind {
+        None => (xb.transform_point(&p.location), true),
+        Some(SpecialKind::Conditional { coordinate, range }) => (
+            xb.transform_point(&p.location),
+            conditional_active(q[*coordinate], range),
+        ),
+        Some(SpecialKind::Moving {
+            functions,
+            coordinates,
+        }) => {
+            let mut l = Vector3::zeros();
+            for i in 0..3 {
+                l[i] = functions[i].eval(q[coordinates[i]]).0;
+            }
+            (xb.transform_point(&l), true)
+        }
+    }
+}
+
+/// Each wrap's surface pose in ground from its body's.
+fn set_surface_poses(inputs: &mut [WrapInput], frames: &[(usize, Transform)], x: &[Transform]) {
+    for (input, (body, x_body_surface)) in inputs.iter_mut().zip(frames) {
+        input.x_ground_surface = x[*body].compose(x_body_surface);
+    }
 }
