@@ -110,11 +110,20 @@ fn model_files(args: &Args) -> Result<(PathBuf, PathBuf), BuildError> {
     Ok((osim, license))
 }
 
+/// Builds the shared library without the `tools` feature (command line, plots, calibration): the
+/// FMU links only the simulation core and its FMI layer.
 fn build_cdylib(root: &Path) -> Result<PathBuf, BuildError> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(root)
-        .args(["build", "--release", "--lib", "-p", "aviator-neck"])
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "-p",
+            "aviator-neck",
+            "--no-default-features",
+        ])
         .status()
         .map_err(|e| BuildError::Build(format!("cannot run cargo: {e}")))?;
     if !status.success() {
