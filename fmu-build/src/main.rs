@@ -1,6 +1,7 @@
 //! Packages aviator-neck's models as FMI 2.0 Co-Simulation FMUs, and assembles SSP archives.
 //!
-//! `cargo run --release -p fmu-build` builds the cdylib (`cargo build --release --lib`) and
+//! `cargo run --release -p fmu-build` builds the cdylib (`cargo build --profile fmu-lib --lib
+//! --no-default-features`: no command line, plots or debug information) and
 //! writes `target/fmu/AviatorNeck.fmu` with modelDescription.xml, binaries/linux64/AviatorNeck.so,
 //! resources/ (the neck model and its licence) and documentation/index.html, the two documents
 //! generated from the variable table of the packaged model.
@@ -60,7 +61,7 @@ struct Args {
     /// Licence file shipped beside the model in resources/.
     #[arg(long)]
     license: Option<PathBuf>,
-    /// Use the already built target/release/libaviator_neck.so instead of running cargo.
+    /// Use the already built target/fmu-lib/libaviator_neck.so instead of running cargo.
     #[arg(long)]
     no_build: bool,
 }
@@ -72,7 +73,9 @@ enum BuildError {
     Data(String),
     #[error("step 2/4 (read the model and generate modelDescription.xml): {0}")]
     Describe(String),
-    #[error("step 3/4 (build the cdylib with `cargo build --release --lib -p aviator-neck`): {0}")]
+    #[error(
+        "step 3/4 (build the cdylib with `cargo build --profile fmu-lib --lib -p aviator-neck --no-default-features`): {0}"
+    )]
     Build(String),
     #[error("step 4/4 (write {path}): {reason}")]
     Package { path: PathBuf, reason: String },
@@ -110,6 +113,18 @@ fn model_files(args: &Args) -> Result<(PathBuf, PathBuf), BuildError> {
     Ok((osim, license))
 }
 
+/// Cargo profile of the FMU's library (Cargo.toml): release without debug information, in its
+/// own folder, so that building it never invalidates the test build's library (a cdylib has
+/// one fingerprint per profile, and the two differ in features).
+const FMU_PROFILE: &str = "fmu-lib";
+
+/// Where [`build_cdylib`] leaves the library.
+fn cdylib_path(root: &Path) -> PathBuf {
+    target_dir(root)
+        .join(FMU_PROFILE)
+        .join("libaviator_neck.so")
+}
+
 /// Builds the shared library without the `tools` feature (command line, plots, calibration): the
 /// FMU links only the simulation core and its FMI layer.
 fn build_cdylib(root: &Path) -> Result<PathBuf, BuildError> {
@@ -118,7 +133,8 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, BuildError> {
         .current_dir(root)
         .args([
             "build",
-            "--release",
+            "--profile",
+            FMU_PROFILE,
             "--lib",
             "-p",
             "aviator-neck",
@@ -129,7 +145,7 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, BuildError> {
     if !status.success() {
         return Err(BuildError::Build(format!("cargo exited with {status}")));
     }
-    let lib = target_dir(root).join("release/libaviator_neck.so");
+    let lib = cdylib_path(root);
     if !lib.is_file() {
         return Err(BuildError::Build(format!(
             "{} was not produced",
@@ -169,7 +185,7 @@ fn write_fmu(fmu: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Build
 /// The cdylib to ship: built now, or the existing one with --no-build.
 fn library(root: &Path, args: &Args) -> Result<PathBuf, BuildError> {
     if args.no_build {
-        Ok(target_dir(root).join("release/libaviator_neck.so"))
+        Ok(cdylib_path(root))
     } else {
         build_cdylib(root)
     }
