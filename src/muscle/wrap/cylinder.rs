@@ -273,10 +273,7 @@ mod tests {
     use super::*;
 
     fn wrapped(o: Outcome) -> Wrap {
-        match o {
-            Outcome::Wrapped(w) | Outcome::Mandatory(w) => w,
-            o => panic!("expected a wrap, got {o:?}"),
-        }
+        o.expect_wrap()
     }
 
     /// Across the cylinder at right angles to its axis, from (−a, −h) to (a, −h) with h < R: by

@@ -555,10 +555,7 @@ mod tests {
     use crate::muscle::wrap::sphere;
 
     fn wrapped(o: Outcome) -> Wrap {
-        match o {
-            Outcome::Wrapped(w) | Outcome::Mandatory(w) => w,
-            o => panic!("expected a wrap, got {o:?}"),
-        }
+        o.expect_wrap()
     }
 
     /// An ellipsoid with equal semi-axes is a sphere: the same tangent points (to the tangent

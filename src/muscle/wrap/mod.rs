@@ -58,6 +58,15 @@ impl Outcome {
     pub fn is_no_wrap(&self) -> bool {
         matches!(self, Outcome::NoWrap)
     }
+
+    /// The wrap of a test case that must wrap (panics otherwise).
+    #[cfg(test)]
+    pub(crate) fn expect_wrap(self) -> Wrap {
+        match self {
+            Outcome::Wrapped(w) | Outcome::Mandatory(w) => w,
+            o => panic!("expected a wrap, got {o:?}"),
+        }
+    }
 }
 
 /// Wraps the segment `p1 → p2` (m, surface frame) over `shape`. `single_wrap` is whether the path

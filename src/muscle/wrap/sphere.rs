@@ -146,10 +146,7 @@ mod tests {
     use super::*;
 
     fn wrapped(o: Outcome) -> Wrap {
-        match o {
-            Outcome::Wrapped(w) | Outcome::Mandatory(w) => w,
-            o => panic!("expected a wrap, got {o:?}"),
-        }
+        o.expect_wrap()
     }
 
     /// Two points at distance d on opposite sides, their segment passing the centre at h < R: the
