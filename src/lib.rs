@@ -23,6 +23,7 @@
 pub mod codes;
 pub mod control;
 pub mod dynamics;
+pub mod elbow;
 pub mod fatigue;
 #[allow(unsafe_code)]
 pub mod fmi;

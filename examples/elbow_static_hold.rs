@@ -1,0 +1,106 @@
+//! The static hold of Michaud et al. 2023 (§2.1.3) on the uncalibrated MoBL-ARMS 41 elbow, for
+//! the 2M and 7M models: the dumbbell at 65 % of each model's own MVC at 50° of flexion, held
+//! until the available maximum elbow moment falls below the required one.
+//!
+//! `cargo run --release --example elbow_static_hold [OUT_DIR]` writes
+//! `OUT_DIR/static_hold_2M.csv` and `static_hold_7M.csv` (default `target/elbow`) and prints
+//! the failure times.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+
+use aviator_neck::elbow::{
+    Actuator, DUMBBELL_SHARE_OF_MVC, ElbowAtAngle, HoldRun, HoldSettings, STATIC_HOLD_ANGLE_DEG,
+    lump_two_muscle, static_hold,
+};
+use aviator_neck::fatigue::presets::find_preset;
+use aviator_neck::load_sharing::Criterion;
+
+/// F, R, r of every muscle: the paper's own fit is not published, so a published elbow-flexor
+/// 3CCr set stands in (docs/elbow.md).
+const FATIGUE_PRESET: &str = "rakshit-2021-elbow-flexor-male";
+
+fn write_csv(path: &PathBuf, names: &[String], run: &HoldRun) -> std::io::Result<()> {
+    let mut out = BufWriter::new(File::create(path)?);
+    write!(out, "time_s,required_Nm,available_Nm,reserve_Nm")?;
+    for n in names {
+        write!(out, ",{n}_force_N,{n}_activation,{n}_MA,{n}_MR,{n}_MF")?;
+    }
+    writeln!(out)?;
+    for s in &run.samples {
+        write!(
+            out,
+            "{:.3},{:.6},{:.6},{:.6}",
+            s.time, s.required, s.available, s.reserve
+        )?;
+        for i in 0..names.len() {
+            let [ma, mr, mf] = s.compartments[i];
+            write!(
+                out,
+                ",{:.6},{:.6},{:.6},{:.6},{:.6}",
+                s.force[i], s.activation[i], ma, mr, mf
+            )?;
+        }
+        writeln!(out)?;
+    }
+    out.flush()
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let out_dir = PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "target/elbow".to_string()),
+    );
+    std::fs::create_dir_all(&out_dir)?;
+    let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians())?;
+    let preset = find_preset(FATIGUE_PRESET)?;
+    let settings = HoldSettings {
+        dt: 0.01,
+        max_time: 600.0,
+        criterion: Criterion::SumForceSquared,
+        fatigue: preset.model,
+    };
+    println!(
+        "elbow at {STATIC_HOLD_ANGLE_DEG}°: own-weight moment {:.3} N·m, {:.4} N·m per kg at the hand",
+        arm.gravity_moment, arm.moment_per_kg
+    );
+    println!("fatigue: {} ({})", preset.name, preset.citation);
+    let seven = arm.muscles.clone();
+    let two = lump_two_muscle(&seven);
+    let models: [(&str, Vec<Actuator>); 2] = [("2M", two), ("7M", seven)];
+    for (label, actuators) in &models {
+        let names: Vec<String> = actuators.iter().map(|a| a.hill.name.clone()).collect();
+        for a in actuators {
+            let b = a.bounds(1.0)?;
+            println!(
+                "  {label} {:<9} F0 {:7.1} N  r {:+.4} m  l_MT {:.4} m  F_max {:7.1} N  passive {:6.1} N",
+                a.hill.name,
+                a.hill.max_isometric_force,
+                a.moment_arm,
+                a.length,
+                b.f_max,
+                b.passive
+            );
+        }
+        let mvc = ElbowAtAngle::mvc(actuators)?;
+        let mass = arm.dumbbell_mass(actuators, DUMBBELL_SHARE_OF_MVC)?;
+        let required = arm.required_moment(mass);
+        let run = static_hold(actuators, required, &settings)?;
+        let path = out_dir.join(format!("static_hold_{label}.csv"));
+        write_csv(&path, &names, &run)?;
+        match run.failure_time {
+            Some(t) => println!(
+                "{label}: MVC {mvc:.2} N·m, dumbbell {mass:.2} kg, required {required:.2} N·m, failure at {t:.2} s ({})",
+                path.display()
+            ),
+            None => println!(
+                "{label}: MVC {mvc:.2} N·m, dumbbell {mass:.2} kg, required {required:.2} N·m, no failure within {} s",
+                settings.max_time
+            ),
+        }
+    }
+    println!("Michaud et al. 2023 §3.1: subject 57.0 s; 2M 54.5 s, 7M 56.6 s, 14M 56.9 s (calibrated)");
+    Ok(())
+}

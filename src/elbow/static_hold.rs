@@ -1,0 +1,172 @@
+//! The static hold of Michaud et al. 2023 (§2.1.3, Fig. 5): at each step, force bounds with each
+//! muscle's 3CCr capacity (eq. 21), static optimisation over the one elbow row (eq. 1), the
+//! activation from the force (eq. 8), then the fatigue compartments advanced over the step with
+//! that activation as the target load — the previous step's activations set this step's TL, as
+//! in the paper. Failure: the available maximum elbow flexion moment falls below the required
+//! moment (§3.1).
+
+use super::actuator::Actuator;
+use super::error::ElbowError;
+use crate::fatigue::{FatigueModel, MuscleFatigue};
+use crate::load_sharing::{Criterion, LoadSharing, Settings};
+use crate::muscle::hill::ForceBounds;
+
+/// How the hold is run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldSettings {
+    /// Step (s), in (0, 1].
+    pub dt: f64,
+    /// Longest hold simulated if failure does not come first (s).
+    pub max_time: f64,
+    /// Load-sharing criterion (the paper's eq. 2, Σ F², for 2M and 7M).
+    pub criterion: Criterion,
+    /// Fatigue model of every muscle (the paper uses one F, R, r for all, §2.6.1).
+    pub fatigue: FatigueModel,
+}
+
+/// One step of the hold, before the fatigue update of that step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoldSample {
+    /// Time since the dumbbell was taken (s).
+    pub time: f64,
+    /// Required elbow moment (N·m).
+    pub required: f64,
+    /// Available maximum elbow flexion moment (N·m).
+    pub available: f64,
+    /// Muscle forces from load sharing (N).
+    pub force: Vec<f64>,
+    /// Moment the reserve actuator carries (N·m) (non-zero only once the muscles cannot).
+    pub reserve: f64,
+    /// Activations (1), relative to the fresh muscle.
+    pub activation: Vec<f64>,
+    /// Active, resting, fatigued fractions MA, MR, MF per muscle (1).
+    pub compartments: Vec<[f64; 3]>,
+}
+
+/// A whole hold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoldRun {
+    /// Every step, the failing one last when failure came.
+    pub samples: Vec<HoldSample>,
+    /// First sample time at which the available moment is below the required one (s).
+    pub failure_time: Option<f64>,
+}
+
+/// Available maximum elbow flexion moment (N·m): flexors at their F_max, extensors at their
+/// passive force (no co-contraction, the paper's eq. 9).
+pub fn available_moment(actuators: &[Actuator], bounds: &[ForceBounds]) -> f64 {
+    actuators
+        .iter()
+        .zip(bounds)
+        .map(|(a, b)| {
+            a.moment_arm
+                * if a.is_flexor() {
+                    b.f_max
+                } else {
+                    b.passive
+                }
+        })
+        .sum()
+}
+
+fn fatigue_rate(model: &FatigueModel) -> f64 {
+    match model {
+        FatigueModel::ThreeCc(p) => p.fatigue_rate,
+        FatigueModel::ThreeCcr(p) => p.base.fatigue_rate,
+        _ => 1.0,
+    }
+}
+
+/// Holds `required` (N·m) of elbow flexion moment with `actuators` until failure or
+/// `settings.max_time`.
+pub fn static_hold(
+    actuators: &[Actuator],
+    required: f64,
+    settings: &HoldSettings,
+) -> Result<HoldRun, ElbowError> {
+    let bad = |name, value, range| Err(ElbowError::Setting { name, value, range });
+    if !(settings.dt > 0.0 && settings.dt <= 1.0) {
+        return bad("dt (s)", settings.dt, "(0, 1]");
+    }
+    if !(settings.max_time.is_finite() && settings.max_time > 0.0) {
+        return bad("max_time (s)", settings.max_time, "(0, inf)");
+    }
+    if !(required.is_finite() && required > 0.0) {
+        return bad("required elbow flexion moment (N·m)", required, "(0, inf)");
+    }
+    if actuators.is_empty() {
+        return bad("number of actuators", 0.0, ">= 1");
+    }
+    settings.fatigue.validate()?;
+    let n = actuators.len();
+    let f0: Vec<f64> = actuators.iter().map(|a| a.hill.max_isometric_force).collect();
+    let mut sharing = LoadSharing::new(
+        1,
+        &f0,
+        Settings {
+            criterion: settings.criterion,
+            ..Settings::default()
+        },
+    )?;
+    {
+        let p = sharing.problem_mut();
+        for (i, a) in actuators.iter().enumerate() {
+            p.moment_arms[(0, i)] = a.moment_arm;
+        }
+        p.tau[0] = required;
+        p.fatigue_rate.fill(fatigue_rate(&settings.fatigue));
+    }
+    let mut fatigue = vec![MuscleFatigue::rested(&settings.fatigue); n];
+    let mut bounds = vec![ForceBounds::default(); n];
+    let mut samples = Vec::new();
+    let mut step = 0u64;
+    loop {
+        let time = step as f64 * settings.dt;
+        for ((b, a), m) in bounds.iter_mut().zip(actuators).zip(&fatigue) {
+            *b = a.bounds(m.capacity().clamp(0.0, 1.0))?;
+        }
+        let available = available_moment(actuators, &bounds);
+        let p = sharing.problem_mut();
+        for (i, b) in bounds.iter().enumerate() {
+            // a = 0 is allowed, as in the paper's eq. 6 (F_min is the passive force).
+            p.f_min[i] = b.passive;
+            p.f_max[i] = b.f_max;
+        }
+        let solution = sharing.solve()?;
+        let force: Vec<f64> = solution.force.iter().copied().collect();
+        let activation: Vec<f64> = bounds
+            .iter()
+            .zip(&force)
+            .map(|(b, &f)| b.activation(f))
+            .collect();
+        samples.push(HoldSample {
+            time,
+            required,
+            available,
+            reserve: solution.reserve[0],
+            compartments: fatigue
+                .iter()
+                .map(|m| [m.active(), m.resting(), m.fatigued()])
+                .collect(),
+            force,
+            activation,
+        });
+        if available < required {
+            return Ok(HoldRun {
+                samples,
+                failure_time: Some(time),
+            });
+        }
+        if time >= settings.max_time {
+            return Ok(HoldRun {
+                samples,
+                failure_time: None,
+            });
+        }
+        let last = samples.last().map(|s| &s.activation);
+        for (m, &a) in fatigue.iter_mut().zip(last.into_iter().flatten()) {
+            m.step(&settings.fatigue, a, settings.dt)?;
+        }
+        step += 1;
+    }
+}
