@@ -101,6 +101,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ),
         }
     }
+    // The same dumbbell for both, as the paper's subject held one: 2M with the 7M's load, and 7M
+    // under the other criteria.
+    let mass_7m = arm.dumbbell_mass(&models[1].1, DUMBBELL_SHARE_OF_MVC)?;
+    let required_7m = arm.required_moment(mass_7m);
+    let cases = [
+        ("2M, 7M's dumbbell, sum F^2", &models[0].1, Criterion::SumForceSquared),
+        ("7M, sum (F/F_max)^2", &models[1].1, Criterion::SumEffortSquared),
+        ("7M, min max F/F_max", &models[1].1, Criterion::MinMaxEffort),
+    ];
+    for (label, actuators, criterion) in cases {
+        let run = static_hold(actuators, required_7m, &HoldSettings { criterion, ..settings })?;
+        match run.failure_time {
+            Some(t) => println!("{label}: required {required_7m:.2} N·m, failure at {t:.2} s"),
+            None => println!("{label}: no failure within {} s", settings.max_time),
+        }
+    }
     println!("Michaud et al. 2023 §3.1: subject 57.0 s; 2M 54.5 s, 7M 56.6 s, 14M 56.9 s (calibrated)");
     Ok(())
 }
