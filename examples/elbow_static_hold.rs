@@ -76,17 +76,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let b = a.bounds(1.0)?;
             println!(
                 "  {label} {:<9} F0 {:7.1} N  r {:+.4} m  l_MT {:.4} m  F_max {:7.1} N  passive {:6.1} N",
-                a.hill.name,
-                a.hill.max_isometric_force,
-                a.moment_arm,
-                a.length,
-                b.f_max,
-                b.passive
+                a.hill.name, a.hill.max_isometric_force, a.moment_arm, a.length, b.f_max, b.passive
             );
         }
         let mvc = ElbowAtAngle::mvc(actuators)?;
         let mass = arm.dumbbell_mass(actuators, DUMBBELL_SHARE_OF_MVC)?;
         let required = arm.required_moment(mass);
+        // The flexors' relative active load: what 3CCr's failure time depends on (docs/elbow.md).
+        let (mut passive, mut active) = (0.0, 0.0);
+        for a in actuators {
+            let b = a.bounds(1.0)?;
+            passive += a.moment_arm * b.passive;
+            if a.is_flexor() {
+                active += a.moment_arm * b.active_max;
+            }
+        }
+        println!(
+            "{label}: passive moment {passive:.3} N·m, flexors' active maximum {active:.2} N·m, relative active load {:.4}",
+            (required - passive) / active
+        );
         let run = static_hold(actuators, required, &settings)?;
         let path = out_dir.join(format!("static_hold_{label}.csv"));
         write_csv(&path, &names, &run)?;
@@ -106,17 +114,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mass_7m = arm.dumbbell_mass(&models[1].1, DUMBBELL_SHARE_OF_MVC)?;
     let required_7m = arm.required_moment(mass_7m);
     let cases = [
-        ("2M, 7M's dumbbell, sum F^2", &models[0].1, Criterion::SumForceSquared),
-        ("7M, sum (F/F_max)^2", &models[1].1, Criterion::SumEffortSquared),
+        (
+            "2M, 7M's dumbbell, sum F^2",
+            &models[0].1,
+            Criterion::SumForceSquared,
+        ),
+        (
+            "7M, sum (F/F_max)^2",
+            &models[1].1,
+            Criterion::SumEffortSquared,
+        ),
         ("7M, min max F/F_max", &models[1].1, Criterion::MinMaxEffort),
     ];
     for (label, actuators, criterion) in cases {
-        let run = static_hold(actuators, required_7m, &HoldSettings { criterion, ..settings })?;
+        let run = static_hold(
+            actuators,
+            required_7m,
+            &HoldSettings {
+                criterion,
+                ..settings
+            },
+        )?;
         match run.failure_time {
             Some(t) => println!("{label}: required {required_7m:.2} N·m, failure at {t:.2} s"),
             None => println!("{label}: no failure within {} s", settings.max_time),
         }
     }
-    println!("Michaud et al. 2023 §3.1: subject 57.0 s; 2M 54.5 s, 7M 56.6 s, 14M 56.9 s (calibrated)");
+    println!(
+        "Michaud et al. 2023 §3.1: subject 57.0 s; 2M 54.5 s, 7M 56.6 s, 14M 56.9 s (calibrated)"
+    );
     Ok(())
 }

@@ -29,7 +29,10 @@ fn check_hold(label: &str, actuators: &[Actuator], run: &HoldRun) {
     let t_fail = run
         .failure_time
         .unwrap_or_else(|| panic!("{label}: no failure within 600 s"));
-    assert!(t_fail.is_finite() && t_fail > 1.0, "{label}: failure at {t_fail} s");
+    assert!(
+        t_fail.is_finite() && t_fail > 1.0,
+        "{label}: failure at {t_fail} s"
+    );
     let s = &run.samples;
     assert!(s.len() > 2);
     let required = s[0].required;
@@ -54,7 +57,10 @@ fn check_hold(label: &str, actuators: &[Actuator], run: &HoldRun) {
     }
     let first = &s[0];
     let last = &s[s.len() - 1];
-    assert!(last.available < first.available - 1.0, "{label}: barely fell");
+    assert!(
+        last.available < first.available - 1.0,
+        "{label}: barely fell"
+    );
     for (i, a) in actuators.iter().enumerate() {
         let mf = last.compartments[i][2];
         if a.is_flexor() {
@@ -88,7 +94,10 @@ fn check_hold(label: &str, actuators: &[Actuator], run: &HoldRun) {
 #[test]
 fn two_and_seven_muscle_holds_fatigue_and_fail_where_the_moments_meet() {
     let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians()).unwrap();
-    assert!(arm.gravity_moment > 0.0 && arm.moment_per_kg > 0.0, "{arm:?}");
+    assert!(
+        arm.gravity_moment > 0.0 && arm.moment_per_kg > 0.0,
+        "{arm:?}"
+    );
     let fatigue = find_preset("rakshit-2021-elbow-flexor-male").unwrap().model;
     let seven = arm.muscles.clone();
     let two = lump_two_muscle(&seven);
@@ -105,7 +114,9 @@ fn two_and_seven_muscle_holds_fatigue_and_fail_where_the_moments_meet() {
     assert_eq!(seven.iter().filter(|a| a.is_flexor()).count(), 4);
     for (label, actuators) in [("2M", two), ("7M", seven)] {
         let mvc = ElbowAtAngle::mvc(&actuators).unwrap();
-        let mass = arm.dumbbell_mass(&actuators, DUMBBELL_SHARE_OF_MVC).unwrap();
+        let mass = arm
+            .dumbbell_mass(&actuators, DUMBBELL_SHARE_OF_MVC)
+            .unwrap();
         let required = arm.required_moment(mass);
         assert!(
             required < mvc && required > 0.5 * mvc,
@@ -142,7 +153,12 @@ fn one_muscle_hold_fails_when_the_fatigue_library_alone_says() {
     let t_hold = run.failure_time.unwrap();
     // Until the failing step, where F_max no longer reaches the required force.
     for s in &run.samples[..run.samples.len() - 1] {
-        assert!((s.activation[0] - tl).abs() < 1e-9, "{} s: a = {}", s.time, s.activation[0]);
+        assert!(
+            (s.activation[0] - tl).abs() < 1e-9,
+            "{} s: a = {}",
+            s.time,
+            s.activation[0]
+        );
     }
     let profile = TargetProfile::constant(tl, 600.0).unwrap();
     let t_lib = first_failure(

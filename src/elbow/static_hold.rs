@@ -58,14 +58,7 @@ pub fn available_moment(actuators: &[Actuator], bounds: &[ForceBounds]) -> f64 {
     actuators
         .iter()
         .zip(bounds)
-        .map(|(a, b)| {
-            a.moment_arm
-                * if a.is_flexor() {
-                    b.f_max
-                } else {
-                    b.passive
-                }
-        })
+        .map(|(a, b)| a.moment_arm * if a.is_flexor() { b.f_max } else { b.passive })
         .sum()
 }
 
@@ -99,7 +92,10 @@ pub fn static_hold(
     }
     settings.fatigue.validate()?;
     let n = actuators.len();
-    let f0: Vec<f64> = actuators.iter().map(|a| a.hill.max_isometric_force).collect();
+    let f0: Vec<f64> = actuators
+        .iter()
+        .map(|a| a.hill.max_isometric_force)
+        .collect();
     let mut sharing = LoadSharing::new(
         1,
         &f0,

@@ -21,7 +21,11 @@ fn lump(name: &str, members: &[&Actuator]) -> Actuator {
     let m = || members.iter().map(|a| &a.hill);
     let l_opt = mean(m().map(|h| h.optimal_fiber_length));
     // Pennation at l_opt, α = asin(w/l_opt): its mean, not the mean width, is the parameter.
-    let alpha = mean(m().map(|h| (h.fiber_width / h.optimal_fiber_length).clamp(0.0, 1.0).asin()));
+    let alpha = mean(m().map(|h| {
+        (h.fiber_width / h.optimal_fiber_length)
+            .clamp(0.0, 1.0)
+            .asin()
+    }));
     let v_max = mean(m().map(|h| h.max_contraction_velocity / h.optimal_fiber_length));
     Actuator {
         hill: HillMuscle {
