@@ -183,3 +183,53 @@ fn one_muscle_hold_fails_when_the_fatigue_library_alone_says() {
         "hold {t_hold} s, closed form {closed} s"
     );
 }
+
+#[test]
+fn out_of_range_inputs_are_refused_by_name() {
+    let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians()).unwrap();
+    let fatigue = find_preset("rakshit-2021-elbow-flexor-male").unwrap().model;
+    let bad_step = HoldSettings {
+        dt: 0.0,
+        ..settings(fatigue)
+    };
+    let e = static_hold(&arm.muscles, 30.0, &bad_step).unwrap_err();
+    assert!(e.to_string().contains("dt"), "{e}");
+    let e = static_hold(&arm.muscles, -1.0, &settings(fatigue)).unwrap_err();
+    assert!(e.to_string().contains("required"), "{e}");
+    let e = ElbowAtAngle::mobl(3.0).unwrap_err();
+    assert!(e.to_string().contains("elbow angle"), "{e}");
+}
+
+/// 3CCr is linear in M_A at fixed F and R: with one parameter set for all muscles, the
+/// moment-weighted fatigue of the flexors follows the one-muscle law whatever the sharing, so the
+/// criterion moves the failure time by no more than the controller's lag (docs/elbow.md).
+#[test]
+fn seven_muscle_failure_time_does_not_depend_on_the_criterion() {
+    let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians()).unwrap();
+    let fatigue = find_preset("rakshit-2021-elbow-flexor-male").unwrap().model;
+    let mass = arm
+        .dumbbell_mass(&arm.muscles, DUMBBELL_SHARE_OF_MVC)
+        .unwrap();
+    let required = arm.required_moment(mass);
+    let time = |criterion| {
+        static_hold(
+            &arm.muscles,
+            required,
+            &HoldSettings {
+                criterion,
+                ..settings(fatigue)
+            },
+        )
+        .unwrap()
+        .failure_time
+        .unwrap()
+    };
+    let reference = time(Criterion::SumForceSquared);
+    for c in [Criterion::SumEffortSquared, Criterion::MinMaxEffort] {
+        let t = time(c);
+        assert!(
+            (t - reference).abs() <= 2.0 * DT,
+            "{c:?}: {t} s against {reference} s"
+        );
+    }
+}
