@@ -63,6 +63,20 @@ fn profile() -> impl Strategy<Value = Vec<(f64, f64)>> {
     prop::collection::vec((target, dt), 1..40)
 }
 
+/// The largest jump of a recovery rate under the `MaGeTl` rule, (r − 1)·R (1/s), over the
+/// model's groups (0 when no group uses the rule): R becomes r·R when MA reaches TL.
+fn ma_ge_tl_jump(m: &FatigueModel) -> f64 {
+    let jump = |p: &ThreeCcr| match p.rest_rule {
+        RestRule::MaGeTl => (p.rest_multiplier - 1.0) * p.base.recovery_rate,
+        _ => 0.0,
+    };
+    match m {
+        FatigueModel::ThreeCcr(p) => jump(p),
+        FatigueModel::FibreSplit(s) => jump(&s.group_a).max(jump(&s.group_b)),
+        _ => 0.0,
+    }
+}
+
 fn uses_ma_ge_tl(m: &FatigueModel) -> bool {
     let rule = |p: &ThreeCcr| p.rest_rule == RestRule::MaGeTl;
     match m {
@@ -119,9 +133,16 @@ proptest! {
                 refr.step_with(&m, tl, dt / n as f64, Integrator::Rk4).unwrap();
             }
             // The `MaGeTl` rule switches R → r·R with the state, a jump in the right-hand side
-            // where RK4 is only first order (error ≈ h·jump ≈ 4e-6 at h = 1e-4, converging to
-            // the exact step as h shrinks).
-            let tol = if uses_ma_ge_tl(&m) { 1e-4 } else { 1e-6 };
+            // where RK4 is only first order: its error is about h·(r − 1)·R per crossing of
+            // MA = TL (4e-6 at h = 1e-4 for typical rates), converging to the exact step as h
+            // shrinks; in a fibre split group A's jump also reaches group B through the
+            // re-balanced targets (seen: 1.6e-4 at h = 1e-4 with (r − 1)·R = 2.5 /s, 1.3e-5 at
+            // 1e-5, 1.3e-6 at 1e-6). So the bound grows with the jump, 4 crossings' worth.
+            let tol = if uses_ma_ge_tl(&m) {
+                1e-4 + 4.0 * 1e-4 * ma_ge_tl_jump(&m)
+            } else {
+                1e-6
+            };
             for (a, b) in [(exact.group_a(), refr.group_a()), (exact.group_b(), refr.group_b())] {
                 prop_assert!((a.active() - b.active()).abs() < tol, "{a:?} vs {b:?}");
                 prop_assert!((a.fatigued() - b.fatigued()).abs() < tol, "{a:?} vs {b:?}");
