@@ -272,26 +272,18 @@ fn adjust_tangent_point(p: &Vector3<f64>, r: &mut Vector3<f64>, w: &Vector3<f64>
 mod tests {
     use super::*;
 
-    fn wrapped(o: Outcome) -> Wrap {
-        o.expect_wrap()
-    }
-
-    /// Across the cylinder at right angles to its axis, from (−a, −h) to (a, −h) with h < R: by
-    /// hand, each end is at d = √(a² + h²) from the axis, its tangent has length √(d² − R²) and
-    /// touches at β = acos(R/d) from the end's direction, and the arc on the −y side spans the
-    /// angle between the two end directions, π − 2·atan(h/a), less 2β.
+    /// Across the cylinder at right angles to its axis: the planar tangent construction
+    /// ([`super::super::planar_wrap_by_hand`]).
     #[test]
     fn planar_wrap_matches_the_tangent_construction() {
         let r = 0.02;
         let (a, h) = (0.1, 0.005);
-        let p1 = Vector3::new(-a, -h, 0.0);
-        let p2 = Vector3::new(a, -h, 0.0);
+        let (p1, p2, arc, tangent) = super::super::planar_wrap_by_hand(r, a, h);
+        let d = (a * a + h * h).sqrt();
         let o = wrap(r, 0.5, Quadrant::ALL, true, &p1, &p2);
         assert!(matches!(o, Outcome::Mandatory(_)), "{o:?}");
-        let w = wrapped(o);
-        let d = (a * a + h * h).sqrt();
-        let arc = r * (PI - 2.0 * (h / a).atan() - 2.0 * (r / d).acos());
-        let straight = 2.0 * (d * d - r * r).sqrt();
+        let w = Outcome::expect_wrap(o);
+        let straight = 2.0 * tangent;
         let total = (w.r1 - p1).norm() + w.length + (p2 - w.r2).norm();
         assert!((w.length - arc).abs() < 1e-12, "{} vs {arc}", w.length);
         assert!((total - (straight + arc)).abs() < 1e-12);
@@ -299,7 +291,7 @@ mod tests {
         assert!(w.r1.y < 0.0 && w.r2.y < 0.0);
         // Constrained to +y, the path goes round the far side.
         let q = Quadrant { axis: 1, sign: 1 };
-        let w = wrapped(wrap(r, 0.5, q, true, &p1, &p2));
+        let w = Outcome::expect_wrap(wrap(r, 0.5, q, true, &p1, &p2));
         assert!(w.r1.y > 0.0 && w.r2.y > 0.0);
         let long = r * (PI + 2.0 * (h / a).atan() - 2.0 * (r / d).acos());
         assert!((w.length - long).abs() < 1e-12, "{} vs {long}", w.length);
@@ -314,7 +306,7 @@ mod tests {
         let p1 = Vector3::new(-0.1, -0.005, -0.03);
         let p2 = Vector3::new(0.1, -0.005, 0.03);
         for single in [true, false] {
-            let w = wrapped(wrap(r, 0.5, Quadrant::ALL, single, &p1, &p2));
+            let w = Outcome::expect_wrap(wrap(r, 0.5, Quadrant::ALL, single, &p1, &p2));
             let theta = (w.r1.xy().angle(&w.r2.xy())).abs();
             let by_hand = ((r * theta).powi(2) + (w.r2.z - w.r1.z).powi(2)).sqrt();
             assert!((w.length - by_hand).abs() < 1e-12);

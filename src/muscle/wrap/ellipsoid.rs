@@ -554,10 +554,6 @@ mod tests {
     use super::*;
     use crate::muscle::wrap::sphere;
 
-    fn wrapped(o: Outcome) -> Wrap {
-        o.expect_wrap()
-    }
-
     /// An ellipsoid with equal semi-axes is a sphere: the same tangent points (to the tangent
     /// iteration's tolerance) and the same length, less the polyline's chord error (an arc of
     /// angle φ in n chords is shorter by about R·φ³/(24 n²)).
@@ -580,9 +576,9 @@ mod tests {
             ),
         ];
         for (p1, p2) in cases {
-            let s = wrapped(sphere::wrap(r, Quadrant::ALL, &p1, &p2));
+            let s = Outcome::expect_wrap(sphere::wrap(r, Quadrant::ALL, &p1, &p2));
             for method in [WrapMethod::Hybrid, WrapMethod::Midpoint] {
-                let e = wrapped(wrap(&radii, Quadrant::ALL, method, &p1, &p2));
+                let e = Outcome::expect_wrap(wrap(&radii, Quadrant::ALL, method, &p1, &p2));
                 let total = |w: &Wrap| (w.r1 - p1).norm() + w.length + (p2 - w.r2).norm();
                 let phi = (s.r1.normalize().dot(&s.r2.normalize())).acos();
                 let n = ((e.r1 - e.r2).norm() / 0.001).floor();
@@ -605,7 +601,7 @@ mod tests {
         let radii = Vector3::new(0.04, 0.02, 0.03);
         let p1 = Vector3::new(-0.1, -0.005, 0.0);
         let p2 = Vector3::new(0.1, -0.005, 0.0);
-        let w = wrapped(wrap(&radii, Quadrant::ALL, WrapMethod::Hybrid, &p1, &p2));
+        let w = Outcome::expect_wrap(wrap(&radii, Quadrant::ALL, WrapMethod::Hybrid, &p1, &p2));
         // On the surface and in the plane z = 0.
         for r in [w.r1, w.r2] {
             let on = (r.x / radii.x).powi(2) + (r.y / radii.y).powi(2) - 1.0;

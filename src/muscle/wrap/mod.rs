@@ -69,6 +69,28 @@ impl Outcome {
     }
 }
 
+/// The planar tangent construction the surface tests check against, by hand: from (−a, −h, 0) to
+/// (a, −h, 0) (m) past a circle of radius `r` (m) about the origin in the xy plane, with h < r.
+/// Each end is at d = √(a² + h²) from the centre, its tangent has length √(d² − r²) and touches at
+/// acos(r/d) from the end's direction, and the arc on the −y side spans the angle between the two
+/// end directions, π − 2·atan(h/a), less twice that. Returns the two ends, the arc length and
+/// one tangent's length (m).
+#[cfg(test)]
+pub(crate) fn planar_wrap_by_hand(
+    r: f64,
+    a: f64,
+    h: f64,
+) -> (Vector3<f64>, Vector3<f64>, f64, f64) {
+    let d = (a * a + h * h).sqrt();
+    let arc = r * (std::f64::consts::PI - 2.0 * (h / a).atan() - 2.0 * (r / d).acos());
+    (
+        Vector3::new(-a, -h, 0.0),
+        Vector3::new(a, -h, 0.0),
+        arc,
+        (d * d - r * r).sqrt(),
+    )
+}
+
 /// Wraps the segment `p1 → p2` (m, surface frame) over `shape`. `single_wrap` is whether the path
 /// has one wrap only (OpenSim then skips the cylinder's tangency refinement).
 pub fn wrap_segment(

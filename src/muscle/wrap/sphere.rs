@@ -145,29 +145,21 @@ fn tangent_candidates(
 mod tests {
     use super::*;
 
-    fn wrapped(o: Outcome) -> Wrap {
-        o.expect_wrap()
-    }
-
-    /// Two points at distance d on opposite sides, their segment passing the centre at h < R: the
-    /// path is two tangents √(d² − R²) and a great-circle arc R·(π − 2 atan(h/a) − 2 acos(R/d)),
-    /// the same as a cylinder's cross-section.
+    /// Two points on opposite sides, their segment passing the centre at h < R: two tangents
+    /// and a great-circle arc, the planar construction of a cylinder's cross-section
+    /// ([`super::super::planar_wrap_by_hand`]).
     #[test]
     fn great_circle_by_hand() {
         let r = 0.03;
-        let (a, h) = (0.12, 0.01);
-        let p1 = Vector3::new(-a, -h, 0.0);
-        let p2 = Vector3::new(a, -h, 0.0);
-        let w = wrapped(wrap(r, Quadrant::ALL, &p1, &p2));
-        let d = (a * a + h * h).sqrt();
-        let arc = r * (PI - 2.0 * (h / a).atan() - 2.0 * (r / d).acos());
+        let (p1, p2, arc, tangent) = super::super::planar_wrap_by_hand(r, 0.12, 0.01);
+        let w = Outcome::expect_wrap(wrap(r, Quadrant::ALL, &p1, &p2));
         assert!((w.length - arc).abs() < 1e-12, "{} vs {arc}", w.length);
-        assert!(((w.r1 - p1).norm() - (d * d - r * r).sqrt()).abs() < 1e-12);
+        assert!(((w.r1 - p1).norm() - tangent).abs() < 1e-12);
         assert!((w.r1.norm() - r).abs() < 1e-12 && (w.r2.norm() - r).abs() < 1e-12);
         assert!(w.r1.z.abs() < 1e-12 && w.r1.y < 0.0);
         // Tilting the whole configuration about x changes nothing but the plane.
         let rot = nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), 0.7);
-        let w2 = wrapped(wrap(r, Quadrant::ALL, &(rot * p1), &(rot * p2)));
+        let w2 = Outcome::expect_wrap(wrap(r, Quadrant::ALL, &(rot * p1), &(rot * p2)));
         assert!((w2.length - w.length).abs() < 1e-12);
     }
 
