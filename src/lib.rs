@@ -39,3 +39,4 @@ pub mod sim;
 pub mod spatial;
 pub mod strength;
 pub mod study;
+pub mod units;

@@ -19,9 +19,11 @@ use crate::model::Model;
 use crate::model::pilot::{self, Helmet, PilotError, PilotSettings, PosturePreset, PostureTarget};
 use crate::range::{Num, OutOfRange, check_range};
 
+mod parameter_table;
 mod pipeline;
 mod step_error;
 
+pub use parameter_table::{CodedField, INPUT_TABLE, PARAMETER_TABLE, ParameterField, RealField};
 use pipeline::{NoClock, Pipeline, StageClock};
 pub use step_error::{Stage, StepError};
 
@@ -276,48 +278,9 @@ pub const LOAD_FACTOR_POINT_LIMIT: f64 = 5.0;
 pub const POSTURE_TARGET_LIMIT: f64 = std::f64::consts::PI;
 
 impl Inputs {
-    /// Rejects non-finite or out-of-range inputs, naming the FMU variable.
+    /// Rejects non-finite or out-of-range inputs, naming the FMU variable ([`INPUT_TABLE`]).
     pub fn validate(&self) -> Result<(), SimError> {
-        let axes = ["x", "y", "z"];
-        for (k, axis) in axes.iter().enumerate() {
-            let l = LOAD_FACTOR_LIMIT_G;
-            check_range(
-                &format!("load_factor.{axis}"),
-                self.load_factor[k],
-                -l,
-                l,
-                "g",
-            )?;
-            let w = ANGULAR_VELOCITY_LIMIT;
-            check_range(
-                &format!("angular_velocity.{axis}"),
-                self.angular_velocity[k],
-                -w,
-                w,
-                "rad/s",
-            )?;
-            let a = ANGULAR_ACCELERATION_LIMIT;
-            check_range(
-                &format!("angular_acceleration.{axis}"),
-                self.angular_acceleration[k],
-                -a,
-                a,
-                "rad/s2",
-            )?;
-        }
-        let p = &self.posture;
-        let l = POSTURE_TARGET_LIMIT;
-        for (name, v) in [
-            ("posture.head_pitch", p.head_pitch),
-            ("posture.head_roll", p.head_roll),
-            ("posture.head_yaw", p.head_yaw),
-            ("posture.torso_pitch", p.torso_pitch),
-            ("posture.torso_roll", p.torso_roll),
-            ("posture.torso_yaw", p.torso_yaw),
-        ] {
-            check_range(name, v, -l, l, "rad")?;
-        }
-        Ok(())
+        Ok(self.check_ranges()?)
     }
 }
 
@@ -542,19 +505,8 @@ impl Simulator {
                 params.pilot()
             )));
         }
-        check_range("internal_step", params.internal_step, 1e-5, 1e-2, "s")?;
-        check_range("control.kp", params.kp, 0.0, 1e5, "1/s2")?;
-        check_range("control.kd", params.kd, 0.0, 1e3, "1/s")?;
+        params.check_ranges()?;
         check_range("start_time", start_time, -1e9, 1e9, "s")?;
-        for (axis, v) in ["x", "y", "z"].iter().zip(params.load_factor_point.iter()) {
-            check_range(
-                &format!("load_factor_point.{axis}"),
-                *v,
-                -LOAD_FACTOR_POINT_LIMIT,
-                LOAD_FACTOR_POINT_LIMIT,
-                "m",
-            )?;
-        }
         check_pd_stability(params.kp, params.kd, params.internal_step)?;
         let model = Arc::clone(&pilot.model);
         let (pipe, controlled) = Pipeline::new(&model, &params)?;

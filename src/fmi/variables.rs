@@ -10,113 +10,14 @@ use std::fmt::Write as _;
 
 use sha2::{Digest, Sha256};
 
+pub use crate::units::{BaseUnit, Unit};
+
 use super::fmu_model::FmuModel;
 use super::neck::AviatorNeck;
-use crate::dynamics::CouplingMode;
-use crate::fatigue::{FatigueModelKind, RestRuleKind};
-use crate::load_sharing::Criterion;
-use crate::model::pilot::PosturePreset;
 use crate::sim::{
-    ANGULAR_ACCELERATION_LIMIT, ANGULAR_VELOCITY_LIMIT, CERVICAL_LEVELS, FailureMode, InputRange,
-    Inputs, LOAD_FACTOR_LIMIT_G, LOAD_FACTOR_POINT_LIMIT, Outputs, POSTURE_TARGET_LIMIT,
-    POSTURE_UNMET_ALLOWANCE, POSTURE_UNMET_FRACTION, Parameters, Simulator, SuprahyoidMode,
+    CERVICAL_LEVELS, INPUT_TABLE, Outputs, PARAMETER_TABLE, POSTURE_UNMET_ALLOWANCE,
+    POSTURE_UNMET_FRACTION, ParameterField, Simulator,
 };
-
-/// The units used by the FMU's Real variables, each with its SI definition.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Unit {
-    /// Dimensionless.
-    One,
-    /// Second.
-    Second,
-    /// Per second.
-    PerSecond,
-    /// Per second squared.
-    PerSecondSquared,
-    /// Metre.
-    Metre,
-    /// Kilogram.
-    Kilogram,
-    /// Kilogram square metre (moment of inertia).
-    KilogramMetreSquared,
-    /// Newton.
-    Newton,
-    /// Newton metre.
-    NewtonMetre,
-    /// Radian.
-    Radian,
-    /// Radian per second.
-    RadianPerSecond,
-    /// Radian per second squared.
-    RadianPerSecondSquared,
-    /// Standard gravity, 9.80665 m/s² (load factor).
-    StandardGravity,
-}
-
-/// Exponents of the SI base units of a [`Unit`] and its factor: value_SI = factor · value.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BaseUnit {
-    /// Exponent of kg.
-    pub kg: i32,
-    /// Exponent of m.
-    pub m: i32,
-    /// Exponent of s.
-    pub s: i32,
-    /// Exponent of rad.
-    pub rad: i32,
-    /// Factor to SI.
-    pub factor: f64,
-}
-
-impl Unit {
-    /// The unit's name as written in the modelDescription.
-    pub fn name(self) -> &'static str {
-        match self {
-            Unit::One => "1",
-            Unit::Second => "s",
-            Unit::PerSecond => "1/s",
-            Unit::PerSecondSquared => "1/s2",
-            Unit::Metre => "m",
-            Unit::Kilogram => "kg",
-            Unit::KilogramMetreSquared => "kg.m2",
-            Unit::Newton => "N",
-            Unit::NewtonMetre => "N.m",
-            Unit::Radian => "rad",
-            Unit::RadianPerSecond => "rad/s",
-            Unit::RadianPerSecondSquared => "rad/s2",
-            Unit::StandardGravity => "g",
-        }
-    }
-
-    /// The unit in SI base units.
-    pub fn base(self) -> BaseUnit {
-        let b = |kg, m, s, rad| BaseUnit {
-            kg,
-            m,
-            s,
-            rad,
-            factor: 1.0,
-        };
-        match self {
-            Unit::One => b(0, 0, 0, 0),
-            Unit::Second => b(0, 0, 1, 0),
-            Unit::PerSecond => b(0, 0, -1, 0),
-            Unit::PerSecondSquared => b(0, 0, -2, 0),
-            Unit::Metre => b(0, 1, 0, 0),
-            Unit::Kilogram => b(1, 0, 0, 0),
-            Unit::KilogramMetreSquared => b(1, 2, 0, 0),
-            Unit::Newton => b(1, 1, -2, 0),
-            Unit::NewtonMetre => b(1, 2, -2, 0),
-            Unit::Radian => b(0, 0, 0, 1),
-            Unit::RadianPerSecond => b(0, 0, -1, 1),
-            Unit::RadianPerSecondSquared => b(0, 0, -2, 1),
-            Unit::StandardGravity => BaseUnit {
-                factor: 9.80665,
-                ..b(0, 1, -2, 0)
-            },
-        }
-    }
-}
 
 /// The loads reported at each cervical level (see [`Outputs`] for their definitions).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -506,43 +407,6 @@ pub fn structured_identifier(name: &str) -> String {
 const AXES: [&str; 3] = ["x", "y", "z"];
 const ANGLES: [&str; 3] = ["pitch", "roll", "yaw"];
 
-macro_rules! real_parameter {
-    ($unit:expr, $min:expr, $max:expr, $($field:ident).+) => {
-        Kind::RealParameter {
-            unit: $unit,
-            min: $min,
-            max: $max,
-            get: |p: &Parameters| p.$($field).+,
-            set: |p: &mut Parameters, v: f64| p.$($field).+ = v,
-        }
-    };
-}
-
-/// An Integer parameter coding the enum `$t` (its codes from [`crate::integer_codes!`]) in the
-/// field `$field` of [`Parameters`].
-macro_rules! integer_parameter {
-    ($t:ident, $($field:ident).+) => {
-        Kind::IntegerParameter {
-            min: 0,
-            max: $t::ALL.len() as i32 - 1,
-            get: |p: &Parameters| p.$($field).+.code(),
-            set: |p: &mut Parameters, c: i32| $t::from_code(c).map(|x| p.$($field).+ = x).is_some(),
-        }
-    };
-}
-
-macro_rules! real_input {
-    ($unit:expr, $limit:expr, $($field:ident).+) => {
-        Kind::RealInput {
-            unit: $unit,
-            min: -$limit,
-            max: $limit,
-            get: |i: &Inputs| i.$($field).+,
-            set: |i: &mut Inputs, v: f64| i.$($field).+ = v,
-        }
-    };
-}
-
 /// Name, description and unit of one component of a cervical level's load.
 fn level_row(level_name: &str, load: LevelLoad, axis: usize, a: &str) -> (String, String, Unit) {
     let lower = level_name.rsplit('_').next().unwrap_or(level_name);
@@ -601,7 +465,7 @@ impl VariableTable<AviatorNeck> {
             rows.push((name, description, kind));
         };
         for (name, description, kind) in parameter_rows() {
-            add(name.to_string(), description.to_string(), kind);
+            add(name, description, kind);
         }
         for (name, description, kind) in input_rows() {
             add(name, description, kind);
@@ -830,310 +694,66 @@ impl<M: FmuModel> VariableTable<M> {
     }
 }
 
-/// The parameter rows (fixed for every model).
-fn parameter_rows() -> Vec<(&'static str, &'static str, Kind)> {
-    use Unit::*;
-    vec![
-        (
-            "posture_preset",
-            "Posture preset: 0 look-ahead (seated upright, looking ahead), 1 check-6 (head turned \
-             40 deg and extended 25 deg, torso turned 45 deg, to look behind), 2 custom (targets from the posture.* inputs)",
-            integer_parameter!(PosturePreset, posture),
-        ),
-        (
-            "helmet.mass",
-            "Helmet mass, fixed on the skull [kg]",
-            real_parameter!(Kilogram, 0.0, 5.0, helmet.mass),
-        ),
-        (
-            "helmet.com.x",
-            "Helmet centre of mass in the skull frame, x (anterior) [m]",
-            real_parameter!(Metre, -0.3, 0.3, helmet.com.x),
-        ),
-        (
-            "helmet.com.y",
-            "Helmet centre of mass in the skull frame, y (superior) [m]",
-            real_parameter!(Metre, -0.3, 0.3, helmet.com.y),
-        ),
-        (
-            "helmet.com.z",
-            "Helmet centre of mass in the skull frame, z (right) [m]",
-            real_parameter!(Metre, -0.3, 0.3, helmet.com.z),
-        ),
-        (
-            "helmet.inertia.x",
-            "Helmet principal moment of inertia about its centre of mass, skull x axis; the \
-             three must satisfy the triangle inequality [kg.m2]",
-            real_parameter!(KilogramMetreSquared, 0.0, 0.5, helmet.inertia.x),
-        ),
-        (
-            "helmet.inertia.y",
-            "Helmet principal moment of inertia about its centre of mass, skull y axis [kg.m2]",
-            real_parameter!(KilogramMetreSquared, 0.0, 0.5, helmet.inertia.y),
-        ),
-        (
-            "helmet.inertia.z",
-            "Helmet principal moment of inertia about its centre of mass, skull z axis [kg.m2]",
-            real_parameter!(KilogramMetreSquared, 0.0, 0.5, helmet.inertia.z),
-        ),
-        (
-            "seat_back_angle",
-            "Seat back angle from vertical, reclined positive [rad]",
-            real_parameter!(Radian, -0.2, 1.2, seat_back_angle),
-        ),
-        (
-            "fatigue.model",
-            "Fatigue model of every muscle: 0 none, 1 3CC (Xia and Frey-Law 2008), 2 3CCr \
-             (Looft et al. 2018), 3 Zhou et al. (excitation-driven)",
-            integer_parameter!(FatigueModelKind, fatigue.model),
-        ),
-        (
-            "fatigue.fatigue_rate",
-            "Fatigue rate F of the three-compartment models [1/s]",
-            real_parameter!(PerSecond, 0.0, 10.0, fatigue.fatigue_rate),
-        ),
-        (
-            "fatigue.recovery_rate",
-            "Recovery rate R of the three-compartment models [1/s]",
-            real_parameter!(PerSecond, 0.0, 10.0, fatigue.recovery_rate),
-        ),
-        (
-            "fatigue.rest_multiplier",
-            "Rest recovery multiplier r of 3CCr (recovery is r R while resting) [1]",
-            real_parameter!(One, 1.0, 100.0, fatigue.rest_multiplier),
-        ),
-        (
-            "fatigue.rest_rule",
-            "When the 3CCr rest multiplier applies: 0 while the target load is at most \
-             fatigue.rest_threshold (Looft et al. 2018), 1 whenever MA >= TL (older MyoSuite, \
-             for comparison only)",
-            integer_parameter!(RestRuleKind, fatigue.rest_rule),
-        ),
-        (
-            "fatigue.rest_threshold",
-            "Target load at or below which a muscle rests under rest rule 0 (3CCr) [1]",
-            real_parameter!(One, 0.0, 1.0, fatigue.rest_threshold),
-        ),
-        (
-            "fatigue.development_gain",
-            "Force development gain LD of 3CC and 3CCr [1/s]",
-            real_parameter!(PerSecond, 1e-3, 1000.0, fatigue.development_gain),
-        ),
-        (
-            "fatigue.relaxation_gain",
-            "Relaxation gain LR of 3CC and 3CCr [1/s]",
-            real_parameter!(PerSecond, 1e-3, 1000.0, fatigue.relaxation_gain),
-        ),
-        (
-            "fatigue.activation_time_constant",
-            "Activation time constant of the Zhou model [s]",
-            real_parameter!(Second, 1e-4, 1.0, fatigue.activation_time_constant),
-        ),
-        (
-            "fatigue.deactivation_time_constant",
-            "Deactivation time constant of the Zhou model [s]",
-            real_parameter!(Second, 1e-4, 1.0, fatigue.deactivation_time_constant),
-        ),
-        (
-            "load_sharing.criterion",
-            "Load-sharing criterion: 0 min-max effort (Zhou et al.), 1 sum of squared forces, 2 \
-             sum of squared efforts F/F_max, 3 fatigue-weighted (Michaud et al. 2023, eq. 24)",
-            integer_parameter!(Criterion, criterion),
-        ),
-        (
-            "dynamics.coupling",
-            "How the 24 cervical rotations move: 0 driven by the model's couplers (6 independent \
-             coordinates), 1 each independent and PD-controlled (Zhou et al.); unmet_torque is \
-             reported per coupled coordinate in both",
-            integer_parameter!(CouplingMode, coupling),
-        ),
-        (
-            "failure_mode",
-            "What happens when the muscles cannot supply the torque the posture needs: 0 reserve \
-             actuators supply it and the posture is held (Zhou et al.; failure shows in \
-             unmet_torque and posture_held), 1 it is not supplied and the head moves (the PD \
-             controller keeps trying; joint-limit springs stop the head at its range of motion; \
-             see posture_error)",
-            integer_parameter!(FailureMode, failure),
-        ),
-        (
-            "load_factor_point.x",
-            "Where load_factor is measured, from the seat reference point, aircraft x (forward); \
-             with a nonzero point the FMU moves the load factor to the seat with the angular \
-             inputs, n_seat = n - (angular_acceleration x r + angular_velocity x (angular_velocity \
-             x r))/g0 (JSBSim's n-pilot is at the eyepoint: F-16 (0, 0, -0.749) m) [m]",
-            real_parameter!(
-                Metre,
-                -LOAD_FACTOR_POINT_LIMIT,
-                LOAD_FACTOR_POINT_LIMIT,
-                load_factor_point.x
-            ),
-        ),
-        (
-            "load_factor_point.y",
-            "Where load_factor is measured, from the seat reference point, aircraft y (right) [m]",
-            real_parameter!(
-                Metre,
-                -LOAD_FACTOR_POINT_LIMIT,
-                LOAD_FACTOR_POINT_LIMIT,
-                load_factor_point.y
-            ),
-        ),
-        (
-            "load_factor_point.z",
-            "Where load_factor is measured, from the seat reference point, aircraft z (down; the \
-             eyepoint above the seat is negative) [m]",
-            real_parameter!(
-                Metre,
-                -LOAD_FACTOR_POINT_LIMIT,
-                LOAD_FACTOR_POINT_LIMIT,
-                load_factor_point.z
-            ),
-        ),
-        (
-            "input_range",
-            "What an input outside its range does: 0 fmi2Error naming the variable and the range \
-             (the input is not taken), 1 it is clamped to the range with fmi2Warning naming the \
-             variable, the value and the range (NaN is always refused)",
-            integer_parameter!(InputRange, input_range),
-        ),
-        (
-            "muscles.suprahyoid",
-            "What the 14 suprahyoid muscles (digastric, geniohyoid, mylohyoid, stylohyoid) \
-             contribute: 0 as in the model file, 1 active force only (passive force zero: the \
-             model has no hyoid body, so axial rotation stretches them far beyond optimal \
-             length), 2 left out of the load sharing",
-            integer_parameter!(SuprahyoidMode, suprahyoid),
-        ),
-        (
-            "control.kp",
-            "Posture PD position gain K_p; with internal_step h, h2*K_p + 2*h*K_d <= 4 (step stability) [1/s2]",
-            real_parameter!(PerSecondSquared, 0.0, 1e5, kp),
-        ),
-        (
-            "control.kd",
-            "Posture PD velocity gain K_d; with internal_step h, h2*K_p + 2*h*K_d <= 4 (step stability) [1/s]",
-            real_parameter!(PerSecond, 0.0, 1e3, kd),
-        ),
-        (
-            "internal_step",
-            "Internal integration step; each communication step is split into steps of at most \
-             this size [s]",
-            real_parameter!(Second, 1e-5, 1e-2, internal_step),
-        ),
-    ]
+/// A Real row's description: the core's text and its unit.
+fn with_unit(description: &str, unit: Unit) -> String {
+    format!("{description} [{}]", unit.name())
 }
 
-/// The input rows (fixed for every model).
+/// The parameter rows, from the core's [`PARAMETER_TABLE`].
+fn parameter_rows() -> Vec<(String, String, Kind)> {
+    PARAMETER_TABLE
+        .iter()
+        .map(|row| match *row {
+            ParameterField::Real(f) => (
+                f.name.to_string(),
+                with_unit(f.description, f.unit),
+                Kind::RealParameter {
+                    unit: f.unit,
+                    min: f.min,
+                    max: f.max,
+                    get: f.get,
+                    set: f.set,
+                },
+            ),
+            ParameterField::Coded(f) => (
+                f.name.to_string(),
+                f.description.to_string(),
+                Kind::IntegerParameter {
+                    min: 0,
+                    max: f.count - 1,
+                    get: f.get,
+                    set: f.set,
+                },
+            ),
+        })
+        .collect()
+}
+
+/// The input rows, from the core's [`INPUT_TABLE`].
 fn input_rows() -> Vec<(String, String, Kind)> {
-    use Unit::*;
-    let mut rows = Vec::new();
-    let axis_word = ["forward", "right", "down"];
-    for (k, a) in AXES.iter().enumerate() {
-        let kind = match k {
-            0 => real_input!(StandardGravity, LOAD_FACTOR_LIMIT_G, load_factor.x),
-            1 => real_input!(StandardGravity, LOAD_FACTOR_LIMIT_G, load_factor.y),
-            _ => real_input!(StandardGravity, LOAD_FACTOR_LIMIT_G, load_factor.z),
-        };
-        rows.push((
-            format!("load_factor.{a}"),
-            format!(
-                "Aircraft load factor at the seat (specific force / standard gravity), body axis \
-                 {a} ({}); level flight is z = -1 (JSBSim n-pilot-{a}-norm) [g]",
-                axis_word[k]
-            ),
-            kind,
-        ));
-    }
-    for (k, a) in AXES.iter().enumerate() {
-        let kind = match k {
-            0 => real_input!(RadianPerSecond, ANGULAR_VELOCITY_LIMIT, angular_velocity.x),
-            1 => real_input!(RadianPerSecond, ANGULAR_VELOCITY_LIMIT, angular_velocity.y),
-            _ => real_input!(RadianPerSecond, ANGULAR_VELOCITY_LIMIT, angular_velocity.z),
-        };
-        rows.push((
-            format!("angular_velocity.{a}"),
-            format!(
-                "Aircraft angular velocity, body axis {a} ({}) [rad/s]",
-                axis_word[k]
-            ),
-            kind,
-        ));
-    }
-    for (k, a) in AXES.iter().enumerate() {
-        let kind = match k {
-            0 => real_input!(
-                RadianPerSecondSquared,
-                ANGULAR_ACCELERATION_LIMIT,
-                angular_acceleration.x
-            ),
-            1 => real_input!(
-                RadianPerSecondSquared,
-                ANGULAR_ACCELERATION_LIMIT,
-                angular_acceleration.y
-            ),
-            _ => real_input!(
-                RadianPerSecondSquared,
-                ANGULAR_ACCELERATION_LIMIT,
-                angular_acceleration.z
-            ),
-        };
-        rows.push((
-            format!("angular_acceleration.{a}"),
-            format!(
-                "Aircraft angular acceleration, body axis {a} ({}) [rad/s2]",
-                axis_word[k]
-            ),
-            kind,
-        ));
-    }
-    let l = POSTURE_TARGET_LIMIT;
-    let targets: [(&str, &str, Kind); 6] = [
-        (
-            "head_pitch",
-            "Head pitch target relative to the trunk, flexion positive",
-            real_input!(Radian, l, posture.head_pitch),
-        ),
-        (
-            "head_roll",
-            "Head roll target relative to the trunk, right ear down positive",
-            real_input!(Radian, l, posture.head_roll),
-        ),
-        (
-            "head_yaw",
-            "Head yaw target relative to the trunk, left turn positive",
-            real_input!(Radian, l, posture.head_yaw),
-        ),
-        (
-            "torso_pitch",
-            "Torso pitch target relative to the seat",
-            real_input!(Radian, l, posture.torso_pitch),
-        ),
-        (
-            "torso_roll",
-            "Torso roll target relative to the seat",
-            real_input!(Radian, l, posture.torso_roll),
-        ),
-        (
-            "torso_yaw",
-            "Torso yaw target relative to the seat",
-            real_input!(Radian, l, posture.torso_yaw),
-        ),
-    ];
-    for (name, what, kind) in targets {
-        rows.push((
-            format!("posture.{name}"),
-            format!("{what}; used when posture_preset = 2 (custom) [rad]"),
-            kind,
-        ));
-    }
-    rows
+    INPUT_TABLE
+        .iter()
+        .map(|f| {
+            (
+                f.name.to_string(),
+                with_unit(f.description, f.unit),
+                Kind::RealInput {
+                    unit: f.unit,
+                    min: f.min,
+                    max: f.max,
+                    get: f.get,
+                    set: f.set,
+                },
+            )
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::fmi::test_support::{neck_model, neck_model_renamed};
+    use crate::sim::{Inputs, Parameters};
 
     fn table(model: &crate::model::Model) -> VariableTable {
         crate::fmi::instance::table_for(model).unwrap()

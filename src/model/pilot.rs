@@ -313,18 +313,37 @@ pub fn coordinate_targets(model: &Model, target: &PostureTarget) -> Result<Vec<f
     Ok(q)
 }
 
+/// Largest helmet mass (kg), above the heaviest helmet load of docs/models.md (4.09 kg, the
+/// Wright State endurance experiments).
+pub const HELMET_MASS_MAX: f64 = 5.0;
+/// Allowed range of each component of the helmet's centre of mass in the skull frame (m).
+pub const HELMET_COM_LIMIT: f64 = 0.3;
+/// Largest principal moment of inertia of the helmet about its centre of mass (kg·m²).
+pub const HELMET_INERTIA_MAX: f64 = 0.5;
+/// Allowed seat back angle from vertical, reclined positive (rad).
+pub const SEAT_BACK_ANGLE_RANGE: (f64, f64) = (-0.2, 1.2);
+
 /// The HYOID neck as a seated pilot with a helmet (see the module documentation).
 pub fn assemble_pilot(neck: &Model, params: &PilotSettings) -> Result<Model, PilotError> {
-    check_range("seat_back_angle", params.seat_back_angle, -0.2, 1.2, "rad")?;
+    let (seat_min, seat_max) = SEAT_BACK_ANGLE_RANGE;
+    check_range(
+        "seat_back_angle",
+        params.seat_back_angle,
+        seat_min,
+        seat_max,
+        "rad",
+    )?;
     let helmet = &params.helmet;
-    check_range("helmet.mass", helmet.mass, 0.0, 5.0, "kg")?;
+    check_range("helmet.mass", helmet.mass, 0.0, HELMET_MASS_MAX, "kg")?;
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-        check_range(&format!("helmet.com.{axis}"), helmet.com[k], -0.5, 0.5, "m")?;
+        let (c, l) = (helmet.com[k], HELMET_COM_LIMIT);
+        check_range(&format!("helmet.com.{axis}"), c, -l, l, "m")?;
+        let i = helmet.inertia[k];
         check_range(
             &format!("helmet.inertia.{axis}"),
-            helmet.inertia[k],
+            i,
             0.0,
-            1.0,
+            HELMET_INERTIA_MAX,
             "kg.m2",
         )?;
     }
