@@ -14,7 +14,7 @@ mod study_series;
 
 use std::path::{Path, PathBuf};
 
-use aviator_neck::fmi::variables::{Kind, RealOutput, VariableTable};
+use aviator_neck::fmi::variables::{Kind, VariableTable};
 use aviator_neck::model::osim::read_osim_file;
 use aviator_neck::model::packaged::PackagedModel;
 use aviator_neck::model::pilot::PosturePreset;
@@ -116,7 +116,7 @@ fn simulate(
     dir: &Path,
 ) -> Result<Series, String> {
     let table = VariableTable::new(&sim).map_err(|e| e.to_string())?;
-    let outputs: Vec<(String, RealOutput)> = table
+    let outputs: Vec<(String, usize)> = table
         .variables()
         .iter()
         .filter_map(|v| match v.kind {
@@ -150,15 +150,15 @@ fn simulate(
         }
         let o = sim.outputs();
         for (v, (_, source)) in y.iter_mut().zip(&outputs) {
-            *v = source.read(o);
+            *v = o.values()[*source];
         }
         let gz = profile.gz(t);
         row.clear();
         row.extend([t, gz]);
         row.extend(&y);
-        row.push(if o.posture_held { 1.0 } else { 0.0 });
+        row.push(if o.posture_held() { 1.0 } else { 0.0 });
         log.row(&row).map_err(|e| e.to_string())?;
-        s.push(t, gz, &y, o.posture_held);
+        s.push(t, gz, &y, o.posture_held());
     }
     bar.finish();
     log.flush().map_err(|e| e.to_string())?;

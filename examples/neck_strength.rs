@@ -456,27 +456,27 @@ fn settled(
     sim.set_inputs(inputs).map_err(|e| e.to_string())?;
     let last = settle.min(0.1);
     sim.advance(settle - last).map_err(|e| e.to_string())?;
-    let before = sim.outputs().muscle_activation.clone();
+    let before = sim.outputs().muscle_activation().to_vec();
     sim.advance(last).map_err(|e| e.to_string())?;
     let o = sim.outputs();
     let drift = o
-        .muscle_activation
+        .muscle_activation()
         .iter()
         .zip(&before)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     let (k, u) = o
-        .unmet_torque
+        .unmet_torque()
         .iter()
         .enumerate()
         .fold((0, 0.0_f64), |(k, u), (i, &v)| {
             if v.abs() > u.abs() { (i, v) } else { (k, u) }
         });
     Ok(Settled {
-        activation: o.muscle_activation.clone(),
+        activation: o.muscle_activation().to_vec(),
         drift,
-        compression: o.level_reaction_force[7].y,
-        held: o.posture_held,
+        compression: o.level_reaction_force(7).y,
+        held: o.posture_held(),
         unmet: (u, sim.controlled_coordinates()[k].clone()),
     })
 }

@@ -19,10 +19,12 @@ use crate::model::Model;
 use crate::model::pilot::{self, Helmet, PilotError, PilotSettings, PosturePreset, PostureTarget};
 use crate::range::{Num, OutOfRange, check_range};
 
+mod outputs;
 mod parameter_table;
 mod pipeline;
 mod step_error;
 
+pub use outputs::{ANGLES, AXES, Extent, Output, OutputLayout, OutputSpec, Outputs, Value};
 pub use parameter_table::{CodedField, INPUT_TABLE, PARAMETER_TABLE, ParameterField, RealField};
 use pipeline::{NoClock, Pipeline, StageClock};
 pub use step_error::{Stage, StepError};
@@ -216,54 +218,6 @@ impl Default for Inputs {
             posture: PostureTarget::default(),
         }
     }
-}
-
-/// Results of the last completed step.
-///
-/// Two loads are reported at each cervical level, both on the upper vertebra from the lower
-/// one, in the lower vertebra's axes (x anterior, y superior, z right), about the joint centre:
-/// * the **net intersegmental load** (`level_net_*`): the resultant force and moment that
-///   everything above the level needs from everything below it to move as it does under the
-///   load factor: inverse dynamics with no force element applied. It is what the muscles,
-///   the passive tissues and the bones together transmit, and what Zhou et al. plot as the
-///   joint moment requirement (its z component is the flexion–extension moment);
-/// * the **joint reaction** (`level_reaction_*`): what the joint itself transmits once every
-///   muscle (as point forces along its path) and bushing is applied to the bodies, as
-///   OpenSim's JointReaction analysis: bone-on-bone load plus any reserve torque. Its
-///   compression is the disc load; its moment is small and changes sign along the spine,
-///   because the muscles carry the moment.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Outputs {
-    /// Joint reaction force at each level of [`CERVICAL_LEVELS`], lower vertebra's frame (N).
-    pub level_reaction_force: Vec<Vector3<f64>>,
-    /// Joint reaction moment at each level, lower vertebra's frame (N·m).
-    pub level_reaction_moment: Vec<Vector3<f64>>,
-    /// Net intersegmental force at each level, lower vertebra's frame (N).
-    pub level_net_force: Vec<Vector3<f64>>,
-    /// Net intersegmental moment at each level, lower vertebra's frame (N·m); z positive is
-    /// an extension moment on the upper vertebra.
-    pub level_net_moment: Vec<Vector3<f64>>,
-    /// Muscle force per muscle (N).
-    pub muscle_force: Vec<f64>,
-    /// Muscle activation per muscle (1).
-    pub muscle_activation: Vec<f64>,
-    /// Active fraction MA per muscle (1).
-    pub muscle_active: Vec<f64>,
-    /// Fatigued fraction MF per muscle (1).
-    pub muscle_fatigued: Vec<f64>,
-    /// Unmet (reserve) torque per controlled coordinate of the coupled model (N·m); with
-    /// [`CouplingMode::AllIndependent`] the reserves on the individual rotations are mapped onto
-    /// them as generalized forces (Cᵀ·τ of the model's couplers).
-    pub unmet_torque: Vec<f64>,
-    /// Whether the muscles alone still hold the posture.
-    pub posture_held: bool,
-    /// Head orientation relative to the seat: pitch, roll, yaw (rad).
-    pub head_orientation: Vector3<f64>,
-    /// Head orientation minus its target orientation, each angle wrapped to (−π, π] (rad).
-    pub head_orientation_error: Vector3<f64>,
-    /// Angle of the rotation from the target head orientation to the actual one (rad): 0 while
-    /// the posture is held exactly.
-    pub posture_error: f64,
 }
 
 /// Allowed range of each load-factor component (g).
@@ -522,21 +476,7 @@ impl Simulator {
             fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_muscles],
             activation: vec![0.0; n_muscles],
         };
-        let outputs = Outputs {
-            level_reaction_force: vec![Vector3::zeros(); CERVICAL_LEVELS.len()],
-            level_reaction_moment: vec![Vector3::zeros(); CERVICAL_LEVELS.len()],
-            level_net_force: vec![Vector3::zeros(); CERVICAL_LEVELS.len()],
-            level_net_moment: vec![Vector3::zeros(); CERVICAL_LEVELS.len()],
-            muscle_force: vec![0.0; n_muscles],
-            muscle_activation: vec![0.0; n_muscles],
-            muscle_active: vec![0.0; n_muscles],
-            muscle_fatigued: vec![0.0; n_muscles],
-            unmet_torque: vec![0.0; controlled.len()],
-            posture_held: true,
-            head_orientation: Vector3::zeros(),
-            head_orientation_error: Vector3::zeros(),
-            posture_error: 0.0,
-        };
+        let outputs = Outputs::new(OutputLayout::new(n_muscles, controlled.len()));
         let mut sim = Simulator {
             model,
             params,
@@ -889,11 +829,9 @@ mod forward_dynamics_tests {
                     "{target:?}: {x} vs {y}"
                 );
             }
-            let (fa, fb) = (
-                &fast.outputs().level_reaction_force,
-                &full.outputs().level_reaction_force,
-            );
-            for (x, y) in fa.iter().zip(fb) {
+            for level in 0..CERVICAL_LEVELS.len() {
+                let x = fast.outputs().level_reaction_force(level);
+                let y = full.outputs().level_reaction_force(level);
                 assert!(
                     (x - y).norm() <= 1e-8 * (1.0 + y.norm()),
                     "{target:?}: {x} vs {y}"

@@ -24,7 +24,7 @@ use nalgebra::Vector3;
 use crate::inspect::{Gravity, Inspector, Request};
 use crate::model::Model;
 use crate::scenario::GProfile;
-use crate::sim::{Inputs, Outputs, Parameters, SimError, Simulator};
+use crate::sim::{CERVICAL_LEVELS, Inputs, Outputs, Parameters, SimError, Simulator};
 
 /// One run of the study.
 #[derive(Debug, Clone)]
@@ -161,10 +161,10 @@ pub fn run_study(
         let o = sim.outputs();
         on_sample(t, g, o);
         gz.push(g);
-        compression.push(o.level_reaction_force[7].y);
-        net_moment.push(o.level_net_moment[7].z);
+        compression.push(o.level_reaction_force(7).y);
+        net_moment.push(o.level_net_moment(7).z);
         for (m, &p) in posterior.iter().enumerate() {
-            let (f, a) = (o.muscle_force[m], o.muscle_activation[m]);
+            let (f, a) = (o.muscle_force()[m], o.muscle_activation()[m]);
             f_all += f;
             if p {
                 f_post += f;
@@ -174,7 +174,9 @@ pub fn run_study(
             }
         }
         if g >= 6.0 {
-            let c: Vec<f64> = o.level_reaction_force.iter().map(|f| f.y).collect();
+            let c: Vec<f64> = (0..CERVICAL_LEVELS.len())
+                .map(|k| o.level_reaction_force(k).y)
+                .collect();
             let mean = c.iter().sum::<f64>() / c.len() as f64;
             let (lo, hi) = c
                 .iter()
@@ -184,13 +186,16 @@ pub fn run_study(
             high += 1;
         }
         if k == k_one {
-            activation_one = o.muscle_activation.clone();
+            activation_one = o.muscle_activation().to_vec();
         }
-        if first_lost.is_none() && !o.posture_held {
+        if first_lost.is_none() && !o.posture_held() {
             first_lost = Some(t);
         }
         if t >= config.duration - 10.0 {
-            unmet_end = o.unmet_torque.iter().fold(unmet_end, |u, x| u.max(x.abs()));
+            unmet_end = o
+                .unmet_torque()
+                .iter()
+                .fold(unmet_end, |u, x| u.max(x.abs()));
         }
     }
     let o = sim.outputs();
@@ -200,7 +205,7 @@ pub fn run_study(
         .iter()
         .enumerate()
         .fold(0, |best, (i, &g)| if g > gz[best] { i } else { best });
-    let (_, _, pattern) = regression(&activation_one, &o.muscle_activation);
+    let (_, _, pattern) = regression(&activation_one, &o.muscle_activation());
     let samples = (n + 1) as f64;
     let high = high.max(1) as f64;
     Ok(StudyMetrics {
@@ -213,12 +218,13 @@ pub fn run_study(
         posterior_force_share: f_post / f_all,
         posterior_activation: a_post / samples,
         anterior_activation: a_ant / samples,
-        mean_fatigue_end: o.muscle_fatigued.iter().sum::<f64>() / o.muscle_fatigued.len() as f64,
-        max_fatigue_end: o.muscle_fatigued.iter().cloned().fold(0.0, f64::max),
+        mean_fatigue_end: o.muscle_fatigued().iter().sum::<f64>()
+            / o.muscle_fatigued().len() as f64,
+        max_fatigue_end: o.muscle_fatigued().iter().cloned().fold(0.0, f64::max),
         activation_pattern_correlation: pattern,
         gz_compared: [config.profile.gz(k_one as f64 * h), gz[n]],
         posture_first_lost: first_lost,
-        posture_held_at_end: o.posture_held,
+        posture_held_at_end: o.posture_held(),
         unmet_end,
         level_compression_spread: spread / high,
         superior_compression_ratio: ratio / high,

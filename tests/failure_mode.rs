@@ -40,13 +40,9 @@ fn run(failure: FailureMode, posture: PostureTarget, g: f64, hold: f64) -> (Simu
         sim.advance(0.01).unwrap();
         let (s, o) = (sim.state(), sim.outputs());
         assert!(s.q.iter().chain(&s.qd).all(|v| v.is_finite()));
-        assert!(
-            o.level_net_moment
-                .iter()
-                .all(|m| m.iter().all(|v| v.is_finite()))
-        );
-        assert!(o.posture_error.is_finite());
-        worst = worst.max(o.posture_error);
+        assert!(o.values().iter().all(|v| v.is_finite()));
+        assert!(o.posture_error().is_finite());
+        worst = worst.max(o.posture_error());
         // No coordinate far beyond its range: the limit springs stop it (a few degrees).
         for (name, q) in sim
             .controlled_coordinates()
@@ -95,11 +91,11 @@ fn a_posture_the_muscles_hold_is_the_same_in_both_modes() {
     // The step to 5 G leaves a transient deficit within the reserves' round-off tolerance for a
     // few steps; here it moves the head by hundredths of a degree.
     assert!(worst < 1e-3, "posture error {worst} rad");
-    assert!(moves.outputs().posture_held);
+    assert!(moves.outputs().posture_held());
     let (a, b) = (reserves.outputs(), moves.outputs());
-    let d = (a.level_reaction_force[7] - b.level_reaction_force[7]).norm();
+    let d = (a.level_reaction_force(7) - b.level_reaction_force(7)).norm();
     assert!(
-        d < 1e-3 * a.level_reaction_force[7].norm(),
+        d < 1e-3 * a.level_reaction_force(7).norm(),
         "C7–T1 differs by {d} N"
     );
 }
@@ -111,21 +107,21 @@ fn a_posture_the_muscles_hold_is_the_same_in_both_modes() {
 fn a_head_the_muscles_cannot_hold_droops_under_g_and_comes_to_rest() {
     let (reserves, worst_reserves) = run(FailureMode::ReservesHold, flexed(0.5), 12.0, 1.5);
     assert!(worst_reserves < 1e-6);
-    assert!(!reserves.outputs().posture_held);
+    assert!(!reserves.outputs().posture_held());
 
     let (sim, worst) = run(FailureMode::HeadMoves, flexed(0.5), 12.0, 1.5);
     let o = sim.outputs();
     eprintln!(
         "flexed 0.5 rad at 12 G: posture error {:.1} deg at rest (largest {:.1} deg)",
-        o.posture_error.to_degrees(),
+        o.posture_error().to_degrees(),
         worst.to_degrees()
     );
-    assert!(!o.posture_held);
+    assert!(!o.posture_held());
     // The head pitch moves towards flexion (the model's pitch is extension-positive).
     assert!(
-        o.head_orientation_error.x < -10f64.to_radians(),
+        o.head_orientation_error().x < -10f64.to_radians(),
         "pitch error {:?} deg",
-        o.head_orientation_error.map(f64::to_degrees)
+        o.head_orientation_error().map(f64::to_degrees)
     );
     assert!(
         worst > 10f64.to_radians() && worst < 60f64.to_radians(),
@@ -143,7 +139,7 @@ fn a_head_the_muscles_cannot_hold_droops_under_g_and_comes_to_rest() {
 #[test]
 fn the_head_recovers_when_the_load_drops() {
     let (mut sim, _) = run(FailureMode::HeadMoves, flexed(0.5), 12.0, 1.0);
-    assert!(sim.outputs().posture_error > 10f64.to_radians());
+    assert!(sim.outputs().posture_error() > 10f64.to_radians());
     let inputs = Inputs {
         posture: flexed(0.5),
         ..Inputs::default()
@@ -152,9 +148,9 @@ fn the_head_recovers_when_the_load_drops() {
     sim.advance(2.0).unwrap();
     let o = sim.outputs();
     assert!(
-        o.posture_error < 1f64.to_radians(),
+        o.posture_error() < 1f64.to_radians(),
         "{} rad",
-        o.posture_error
+        o.posture_error()
     );
-    assert!(o.posture_held);
+    assert!(o.posture_held());
 }

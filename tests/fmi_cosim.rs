@@ -60,7 +60,7 @@ fn full_call_sequence_matches_the_core_run_directly() {
             .filter_map(|v| match v.kind {
                 Kind::RealParameter { get, .. } => Some(get(sim.parameters())),
                 Kind::RealInput { get, .. } => Some(get(sim.inputs())),
-                Kind::RealOutput { source, .. } => Some(source.read(sim.outputs())),
+                Kind::RealOutput { source, .. } => Some(sim.outputs().values()[source]),
                 _ => None,
             })
             .collect()

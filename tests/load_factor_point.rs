@@ -25,10 +25,10 @@ fn run(point: Vector3<f64>, inputs: Inputs) -> Simulator {
 fn assert_same(a: &Simulator, b: &Simulator, tol: f64) {
     let (a, b) = (a.outputs(), b.outputs());
     for k in 0..8 {
-        let d = (a.level_net_force[k] - b.level_net_force[k]).norm()
-            + (a.level_reaction_force[k] - b.level_reaction_force[k]).norm();
+        let d = (a.level_net_force(k) - b.level_net_force(k)).norm()
+            + (a.level_reaction_force(k) - b.level_reaction_force(k)).norm();
         assert!(
-            d <= tol * (1.0 + a.level_reaction_force[k].norm()),
+            d <= tol * (1.0 + a.level_reaction_force(k).norm()),
             "level {k}: {d} N"
         );
     }
@@ -62,6 +62,6 @@ fn centripetal_and_tangential_terms_are_removed() {
     assert_same(&seat, &point, 1e-9);
     // Given at the point but read as the seat's, the loads differ (the transfer is not nil).
     let naive = run(Vector3::zeros(), rates(n_point));
-    let d = (naive.outputs().level_net_force[7] - seat.outputs().level_net_force[7]).norm();
+    let d = (naive.outputs().level_net_force(7) - seat.outputs().level_net_force(7)).norm();
     assert!(d > 1.0, "{d} N");
 }

@@ -49,7 +49,7 @@ fn c7_t1_compression(sim: &mut Simulator, g: f64, settle: f64) -> f64 {
     inputs.load_factor.z = -g;
     sim.set_inputs(inputs).unwrap();
     sim.advance(settle).unwrap();
-    sim.outputs().level_reaction_force[7].y
+    sim.outputs().level_reaction_force(7).y
 }
 
 #[test]
@@ -116,12 +116,15 @@ fn a_fresh_neck_holds_look_ahead_at_7_5g_with_its_muscles() {
     let out = sim.outputs();
     // posture_held: |unmet| ≤ 5 % of the required torque (+ 0.05 N·m) on every coordinate.
     assert!(
-        out.posture_held,
+        out.posture_held(),
         "unmet torques {:?} N·m on {:?}",
-        out.unmet_torque,
+        out.unmet_torque(),
         sim.controlled_coordinates()
     );
-    let worst = out.unmet_torque.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+    let worst = out
+        .unmet_torque()
+        .iter()
+        .fold(0.0_f64, |m, t| m.max(t.abs()));
     eprintln!("look-ahead 7.5 G: largest unmet torque {worst:.2e} N·m");
     assert!(worst < 0.05, "largest unmet torque {worst} N·m");
 }
@@ -143,12 +146,12 @@ fn hold_for_10_s(
         let out = sim.outputs();
         let t = 0.01 * step as f64;
         assert!(
-            out.posture_held,
+            out.posture_held(),
             "{preset:?} at {g} G, t = {t:.2} s: not held; unmet {:?} N·m on {:?}",
-            out.unmet_torque,
+            out.unmet_torque(),
             sim.controlled_coordinates()
         );
-        for (u, name) in out.unmet_torque.iter().zip(sim.controlled_coordinates()) {
+        for (u, name) in out.unmet_torque().iter().zip(sim.controlled_coordinates()) {
             assert!(
                 u.abs() <= POSTURE_UNMET_ALLOWANCE,
                 "{preset:?} at {g} G, t = {t:.2} s: {u} N·m unmet on {name}"
@@ -156,8 +159,8 @@ fn hold_for_10_s(
         }
     }
     (
-        sim.outputs().level_reaction_force[7],
-        sim.outputs().level_reaction_moment[7],
+        sim.outputs().level_reaction_force(7),
+        sim.outputs().level_reaction_moment(7),
     )
 }
 
@@ -184,9 +187,12 @@ fn check_6_at_9g_needs_the_reserves() {
     let mut sim = Simulator::new(neck(), fresh(PosturePreset::Check6), 0.0).unwrap();
     c7_t1_compression(&mut sim, 9.0, 0.5);
     let out = sim.outputs();
-    let worst = out.unmet_torque.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+    let worst = out
+        .unmet_torque()
+        .iter()
+        .fold(0.0_f64, |m, t| m.max(t.abs()));
     eprintln!("check-6 9 G: largest unmet torque {worst:.2} N·m");
-    assert!(!out.posture_held);
+    assert!(!out.posture_held());
     assert!(worst > 0.5, "largest unmet torque {worst} N·m");
 }
 
@@ -234,12 +240,12 @@ fn the_suprahyoid_switch_removes_their_passive_force_in_axial_rotation() {
     // more than its F_max (109.6 N) passively; without passive force it carries only what the
     // load sharing asks of it.
     let model = turned(56.0, SuprahyoidMode::AsInModel);
-    let f = model.outputs().muscle_force[dig];
+    let f = model.outputs().muscle_force()[dig];
     eprintln!("56° yaw: digastric_post_L {f:.1} N as in the model");
     assert!(f > 109.6, "{f} N");
-    assert!(!model.outputs().posture_held);
+    assert!(!model.outputs().posture_held());
     let no_passive = turned(56.0, SuprahyoidMode::NoPassiveForce);
-    let f = no_passive.outputs().muscle_force[dig];
+    let f = no_passive.outputs().muscle_force()[dig];
     eprintln!("56° yaw: digastric_post_L {f:.1} N without passive force");
     assert!(f < 20.0, "{f} N");
     // 45° is held without the suprahyoids' passive force, not with it (posture-map: the model
@@ -247,17 +253,17 @@ fn the_suprahyoid_switch_removes_their_passive_force_in_axial_rotation() {
     assert!(
         !turned(45.0, SuprahyoidMode::AsInModel)
             .outputs()
-            .posture_held
+            .posture_held()
     );
     assert!(
         turned(45.0, SuprahyoidMode::NoPassiveForce)
             .outputs()
-            .posture_held
+            .posture_held()
     );
     // Left out, they carry nothing.
     let excluded = turned(30.0, SuprahyoidMode::Excluded);
     for &m in &supra {
-        assert_eq!(excluded.outputs().muscle_force[m], 0.0, "{}", muscles[m]);
+        assert_eq!(excluded.outputs().muscle_force()[m], 0.0, "{}", muscles[m]);
     }
     // The default is the model's, and look-ahead does not depend on the switch at rest.
     assert_eq!(Parameters::default().suprahyoid, SuprahyoidMode::AsInModel);
@@ -315,13 +321,16 @@ fn every_cervical_rotation_independent_as_zhou_carries_the_same_head() {
     );
     let load = c7_t1_compression(&mut sim, 7.5, 0.5);
     let out = sim.outputs();
-    let worst = out.unmet_torque.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+    let worst = out
+        .unmet_torque()
+        .iter()
+        .fold(0.0_f64, |m, t| m.max(t.abs()));
     eprintln!(
         "7.5 G look-ahead, C7–T1 compression: independent {load:.1} N, coupled {coupled_load:.1} N; \
          largest unmet {worst:.3} N·m, held {}",
-        out.posture_held
+        out.posture_held()
     );
-    assert!(out.unmet_torque.iter().all(|t| t.is_finite()));
+    assert!(out.unmet_torque().iter().all(|t| t.is_finite()));
     // The same weight and posture; steering each level on its own takes more co-contraction
     // (measured: 1272 N against 1034 N coupled), but not a different order of load.
     assert!(

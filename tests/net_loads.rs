@@ -37,7 +37,7 @@ fn held_at(params: Parameters, load_factor: Vector3<f64>) -> Simulator {
     sim.advance(0.05).unwrap();
     // The reserves hold every posture at rest, so statics apply (held by the muscles or not).
     assert!(sim.state().qd.iter().all(|v| v.abs() < 1e-9));
-    assert!(sim.outputs().posture_error < 1e-9);
+    assert!(sim.outputs().posture_error() < 1e-9);
     sim
 }
 
@@ -92,7 +92,7 @@ fn net_loads_are_the_weight_above_and_its_moment_about_the_joint() {
             let force = mass * specific;
             let moment = (com - centre).cross(&force);
             let o = sim.outputs();
-            let (f, m) = (o.level_net_force[k], o.level_net_moment[k]);
+            let (f, m) = (o.level_net_force(k), o.level_net_moment(k));
             assert!(
                 (f.norm() - force.norm()).abs() < 1e-9 * force.norm(),
                 "{posture:?} {n:?} {name}: |F| {} vs m·a {}",
@@ -117,8 +117,8 @@ fn look_ahead_needs_an_extension_moment_at_every_level_that_scales_with_g() {
     let at = |g: f64| held_at(fresh(PosturePreset::LookAhead), Vector3::new(0.0, 0.0, -g));
     let (one, five) = (at(1.0), at(5.0));
     for k in 0..CERVICAL_JOINTS.len() {
-        let m1 = one.outputs().level_net_moment[k];
-        let m5 = five.outputs().level_net_moment[k];
+        let m1 = one.outputs().level_net_moment(k);
+        let m5 = five.outputs().level_net_moment(k);
         assert!(m1.z > 0.0, "level {k}: net moment {m1:?} at 1 G");
         assert!(
             (m5 - 5.0 * m1).norm() < 1e-9 * m5.norm(),
@@ -126,8 +126,8 @@ fn look_ahead_needs_an_extension_moment_at_every_level_that_scales_with_g() {
         );
     }
     let (net, reaction) = (
-        five.outputs().level_net_moment[7].z,
-        five.outputs().level_reaction_moment[7].z,
+        five.outputs().level_net_moment(7).z,
+        five.outputs().level_reaction_moment(7).z,
     );
     assert!(net > 7.0 && net < 9.0, "C7–T1 net moment at 5 G {net} N·m");
     assert!(
@@ -151,10 +151,10 @@ fn net_loads_do_not_depend_on_the_load_sharing_criterion() {
     );
     let (a, b) = (min_max.outputs(), squared.outputs());
     for k in 0..CERVICAL_JOINTS.len() {
-        assert!((a.level_net_moment[k] - b.level_net_moment[k]).norm() < 1e-9);
-        assert!((a.level_net_force[k] - b.level_net_force[k]).norm() < 1e-9);
+        assert!((a.level_net_moment(k) - b.level_net_moment(k)).norm() < 1e-9);
+        assert!((a.level_net_force(k) - b.level_net_force(k)).norm() < 1e-9);
     }
-    let moved = (a.level_reaction_force[7] - b.level_reaction_force[7]).norm();
+    let moved = (a.level_reaction_force(7) - b.level_reaction_force(7)).norm();
     assert!(
         moved > 1.0,
         "the criteria moved the C7–T1 reaction by only {moved} N"

@@ -420,7 +420,7 @@ pub fn deserialize<M: FmuModel>(
 mod tests {
     use super::*;
     use crate::fmi::test_support::neck_model;
-    use crate::sim::{Inputs, Outputs, Parameters, Simulator};
+    use crate::sim::{Inputs, Output, Outputs, Parameters, Simulator};
     use proptest::prelude::*;
 
     struct Fixture {
@@ -436,8 +436,8 @@ mod tests {
         let sim = Simulator::new(model.clone(), Parameters::default(), 0.0).unwrap();
         let table = VariableTable::new(&sim).unwrap();
         let mut outputs = sim.outputs().clone();
-        outputs.muscle_force[1] = 12.5;
-        outputs.posture_held = false;
+        outputs.get_mut(Output::MuscleForce)[1] = 12.5;
+        outputs.set_posture_held(false);
         let mut sim_state = sim.state().clone();
         sim_state.time = 0.25;
         sim_state.steps = 250;
@@ -542,7 +542,8 @@ mod tests {
         }
         // A stored output that is not finite (its block is checked like every other field).
         let mut s = f.state.clone();
-        s.outputs.level_net_moment[3].z = f64::NAN;
+        let k = s.outputs.layout().offset(Output::LevelNetMoment, 3, 2);
+        s.outputs.values_mut()[k] = f64::NAN;
         match read(&f, &serialize(&s, &f.table, &f.hash)) {
             Err(StateError::Payload(m)) => {
                 assert!(

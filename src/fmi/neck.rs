@@ -5,7 +5,7 @@ use std::path::Path;
 use super::description;
 use super::fmu_model::FmuModel;
 use super::resources::{self, ResourceError};
-use super::variables::{BooleanOutput, RealOutput, TableError, VariableTable};
+use super::variables::{TableError, VariableTable};
 use crate::model::Model;
 use crate::sim::{InputRange, Inputs, Outputs, Parameters, SimError, Simulator, State};
 
@@ -20,8 +20,10 @@ impl FmuModel for AviatorNeck {
     type Inputs = Inputs;
     type Outputs = Outputs;
     type State = State;
-    type RealSource = RealOutput;
-    type BooleanSource = BooleanOutput;
+    /// The value's offset in the output buffer ([`Outputs::values`]).
+    type RealSource = usize;
+    /// The value's offset in the output buffer (1 true, 0 false).
+    type BooleanSource = usize;
 
     const IDENTIFIER: &'static str = super::MODEL_IDENTIFIER;
     const LICENSE: &'static str = "Code: MIT OR Apache-2.0. Model data in resources/: MIT Use \
@@ -120,33 +122,32 @@ impl FmuModel for AviatorNeck {
     }
 
     fn output_shape(o: &Outputs) -> Vec<usize> {
-        vec![
-            o.level_reaction_force.len(),
-            o.level_reaction_moment.len(),
-            o.level_net_force.len(),
-            o.level_net_moment.len(),
-            o.muscle_force.len(),
-            o.muscle_activation.len(),
-            o.muscle_active.len(),
-            o.muscle_fatigued.len(),
-            o.unmet_torque.len(),
-        ]
+        let l = o.layout();
+        vec![l.n_muscles(), l.n_coordinates()]
     }
 
-    fn read_real(source: RealOutput, outputs: &Outputs) -> f64 {
-        source.read(outputs)
+    fn read_real(offset: usize, outputs: &Outputs) -> f64 {
+        outputs.values().get(offset).copied().unwrap_or(f64::NAN)
     }
 
-    fn write_real(source: RealOutput, outputs: &mut Outputs, value: f64) -> bool {
-        source.write(outputs, value)
+    fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
+        match outputs.values_mut().get_mut(offset) {
+            Some(slot) => {
+                *slot = value;
+                true
+            }
+            None => false,
+        }
     }
 
-    fn read_boolean(source: BooleanOutput, outputs: &Outputs) -> bool {
-        source.read(outputs)
+    fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
+        outputs.values().get(offset).is_some_and(|v| *v != 0.0)
     }
 
-    fn write_boolean(source: BooleanOutput, outputs: &mut Outputs, value: bool) {
-        source.write(outputs, value)
+    fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
+        if let Some(slot) = outputs.values_mut().get_mut(offset) {
+            *slot = f64::from(u8::from(value));
+        }
     }
 
     fn input_range(parameters: &Parameters) -> InputRange {

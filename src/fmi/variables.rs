@@ -15,146 +15,9 @@ pub use crate::units::{BaseUnit, Unit};
 use super::fmu_model::FmuModel;
 use super::neck::AviatorNeck;
 use crate::sim::{
-    CERVICAL_LEVELS, INPUT_TABLE, Outputs, PARAMETER_TABLE, POSTURE_UNMET_ALLOWANCE,
-    POSTURE_UNMET_FRACTION, ParameterField, Simulator,
+    ANGLES, AXES, CERVICAL_LEVELS, Extent, INPUT_TABLE, Output, OutputLayout, PARAMETER_TABLE,
+    ParameterField, Simulator, Value,
 };
-
-/// The loads reported at each cervical level (see [`Outputs`] for their definitions).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LevelLoad {
-    /// `level_reaction_force`: the joint reaction with every force element applied.
-    ReactionForce,
-    /// `level_reaction_moment`.
-    ReactionMoment,
-    /// `level_net_force`: the net intersegmental force (no force element applied).
-    NetForce,
-    /// `level_net_moment`.
-    NetMoment,
-}
-
-impl LevelLoad {
-    /// Every level load, in the order of the variable table.
-    pub const ALL: [LevelLoad; 4] = [
-        LevelLoad::NetForce,
-        LevelLoad::NetMoment,
-        LevelLoad::ReactionForce,
-        LevelLoad::ReactionMoment,
-    ];
-
-    fn of(self, o: &Outputs) -> &Vec<nalgebra::Vector3<f64>> {
-        match self {
-            LevelLoad::ReactionForce => &o.level_reaction_force,
-            LevelLoad::ReactionMoment => &o.level_reaction_moment,
-            LevelLoad::NetForce => &o.level_net_force,
-            LevelLoad::NetMoment => &o.level_net_moment,
-        }
-    }
-
-    fn of_mut(self, o: &mut Outputs) -> &mut Vec<nalgebra::Vector3<f64>> {
-        match self {
-            LevelLoad::ReactionForce => &mut o.level_reaction_force,
-            LevelLoad::ReactionMoment => &mut o.level_reaction_moment,
-            LevelLoad::NetForce => &mut o.level_net_force,
-            LevelLoad::NetMoment => &mut o.level_net_moment,
-        }
-    }
-}
-
-/// Where a Real output's value lives in [`Outputs`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RealOutput {
-    /// One component of a load at a cervical level.
-    Level {
-        /// Index into [`CERVICAL_LEVELS`].
-        level: usize,
-        /// Which load.
-        load: LevelLoad,
-        /// 0, 1, 2 for x, y, z.
-        axis: usize,
-    },
-    /// `muscle_force[i]`
-    MuscleForce(usize),
-    /// `muscle_activation[i]`
-    MuscleActivation(usize),
-    /// `muscle_active[i]`
-    MuscleActive(usize),
-    /// `muscle_fatigued[i]`
-    MuscleFatigued(usize),
-    /// `unmet_torque[i]`
-    UnmetTorque(usize),
-    /// `head_orientation[axis]`
-    HeadOrientation(usize),
-    /// `head_orientation_error[axis]`
-    HeadOrientationError(usize),
-    /// `posture_error`
-    PostureError,
-}
-
-impl RealOutput {
-    /// Reads the value from `o`; an index past the end (outputs of another shape) reads NaN.
-    pub fn read(self, o: &Outputs) -> f64 {
-        let v = match self {
-            RealOutput::Level { level, load, axis } => load.of(o).get(level).map(|f| f[axis]),
-            RealOutput::MuscleForce(i) => o.muscle_force.get(i).copied(),
-            RealOutput::MuscleActivation(i) => o.muscle_activation.get(i).copied(),
-            RealOutput::MuscleActive(i) => o.muscle_active.get(i).copied(),
-            RealOutput::MuscleFatigued(i) => o.muscle_fatigued.get(i).copied(),
-            RealOutput::UnmetTorque(i) => o.unmet_torque.get(i).copied(),
-            RealOutput::HeadOrientation(axis) => Some(o.head_orientation[axis]),
-            RealOutput::HeadOrientationError(axis) => Some(o.head_orientation_error[axis]),
-            RealOutput::PostureError => Some(o.posture_error),
-        };
-        v.unwrap_or(f64::NAN)
-    }
-
-    /// Writes the value into `o` (used when restoring a serialized state); false if `o` has no
-    /// such slot.
-    pub fn write(self, o: &mut Outputs, v: f64) -> bool {
-        let slot = match self {
-            RealOutput::Level { level, load, axis } => {
-                load.of_mut(o).get_mut(level).map(|f| &mut f[axis])
-            }
-            RealOutput::MuscleForce(i) => o.muscle_force.get_mut(i),
-            RealOutput::MuscleActivation(i) => o.muscle_activation.get_mut(i),
-            RealOutput::MuscleActive(i) => o.muscle_active.get_mut(i),
-            RealOutput::MuscleFatigued(i) => o.muscle_fatigued.get_mut(i),
-            RealOutput::UnmetTorque(i) => o.unmet_torque.get_mut(i),
-            RealOutput::HeadOrientation(axis) => Some(&mut o.head_orientation[axis]),
-            RealOutput::HeadOrientationError(axis) => Some(&mut o.head_orientation_error[axis]),
-            RealOutput::PostureError => Some(&mut o.posture_error),
-        };
-        match slot {
-            Some(s) => {
-                *s = v;
-                true
-            }
-            None => false,
-        }
-    }
-}
-
-/// Where a Boolean output's value lives in [`Outputs`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BooleanOutput {
-    /// `posture_held`
-    PostureHeld,
-}
-
-impl BooleanOutput {
-    /// Reads the value from `o`.
-    pub fn read(self, o: &Outputs) -> bool {
-        match self {
-            BooleanOutput::PostureHeld => o.posture_held,
-        }
-    }
-
-    /// Writes the value into `o`.
-    pub fn write(self, o: &mut Outputs, v: bool) {
-        match self {
-            BooleanOutput::PostureHeld => o.posture_held = v,
-        }
-    }
-}
 
 /// What a row is and how its value is read and written.
 #[derive(Debug, Clone, Copy)]
@@ -404,200 +267,93 @@ pub fn structured_identifier(name: &str) -> String {
     q
 }
 
-const AXES: [&str; 3] = ["x", "y", "z"];
-const ANGLES: [&str; 3] = ["pitch", "roll", "yaw"];
-
-/// Name, description and unit of one component of a cervical level's load.
-fn level_row(level_name: &str, load: LevelLoad, axis: usize, a: &str) -> (String, String, Unit) {
-    let lower = level_name.rsplit('_').next().unwrap_or(level_name);
-    let frame = format!(
-        "{a} axis of the lower vertebra's ({lower}) frame (x anterior, y superior, z right)"
-    );
-    let (group, what, meaning) = match load {
-        LevelLoad::NetForce | LevelLoad::NetMoment => (
-            "net",
-            "Net intersegmental",
-            "what everything above the level needs from below it (inverse dynamics, no muscle, \
-             bushing or reserve applied; muscles, tissues and bone together transmit it)",
-        ),
-        LevelLoad::ReactionForce | LevelLoad::ReactionMoment => (
-            "reaction",
-            "Joint reaction",
-            "what the joint itself transmits once every muscle and bushing is applied \
-             (OpenSim JointReaction: bone-on-bone load plus any reserve torque)",
-        ),
-    };
-    match load {
-        LevelLoad::NetForce | LevelLoad::ReactionForce => (
-            format!("level.{level_name}.{group}.force.{a}"),
-            format!(
-                "{what} force at {level_name} on the upper vertebra from the lower one, {frame}: \
-                 {meaning}{} [N]",
-                if axis == 1 {
-                    "; positive is compression"
-                } else {
-                    ""
+impl VariableTable<AviatorNeck> {
+    /// Builds the table for the model, parameters and controlled coordinates of `sim`:
+    /// the core's parameter and input rows, then every [`Output`] at its buffer offsets.
+    /// Consecutive outputs over the same elements (levels, muscles, coordinates) are listed
+    /// element by element, so a muscle's force, activation and fatigue sit together.
+    pub fn new(sim: &Simulator) -> Result<Self, TableError> {
+        let mut rows: Vec<(String, String, Kind)> = parameter_rows();
+        rows.extend(input_rows());
+        let layout = sim.outputs().layout();
+        let muscles: Vec<&str> = sim
+            .model()
+            .muscles
+            .iter()
+            .map(|m| m.name.as_str())
+            .collect();
+        let coordinates: Vec<&str> = sim
+            .controlled_coordinates()
+            .iter()
+            .map(String::as_str)
+            .collect();
+        let mut k = 0;
+        while k < Output::ALL.len() {
+            let extent = Output::ALL[k].spec().extent;
+            let mut run = k + 1;
+            while extent.is_per_element()
+                && run < Output::ALL.len()
+                && Output::ALL[run].spec().extent == extent
+            {
+                run += 1;
+            }
+            let elements: &[&str] = match extent {
+                Extent::PerLevel => &CERVICAL_LEVELS,
+                Extent::PerMuscle => &muscles,
+                Extent::PerCoordinate => &coordinates,
+                Extent::Angles | Extent::Scalar => &[""],
+            };
+            for (e, element) in elements.iter().enumerate() {
+                for &output in &Output::ALL[k..run] {
+                    output_rows(output, layout, e, element, &mut rows);
                 }
-            ),
-            Unit::Newton,
-        ),
-        LevelLoad::NetMoment | LevelLoad::ReactionMoment => (
-            format!("level.{level_name}.{group}.moment.{a}"),
-            format!(
-                "{what} moment at {level_name} on the upper vertebra from the lower one, about \
-                 the {frame}, at the joint centre: {meaning}{} [N.m]",
-                match axis {
-                    0 => "; positive bends to the right",
-                    1 => "; positive turns to the left",
-                    _ => "; positive is extension",
-                }
-            ),
-            Unit::NewtonMetre,
-        ),
+            }
+            k = run;
+        }
+        VariableTable::from_rows(rows)
     }
 }
 
-impl VariableTable<AviatorNeck> {
-    /// Builds the table for the model, parameters and controlled coordinates of `sim`.
-    pub fn new(sim: &Simulator) -> Result<Self, TableError> {
-        let mut rows: Vec<(String, String, Kind)> = Vec::new();
-        let mut add = |name: String, description: String, kind: Kind| {
-            rows.push((name, description, kind));
-        };
-        for (name, description, kind) in parameter_rows() {
-            add(name, description, kind);
-        }
-        for (name, description, kind) in input_rows() {
-            add(name, description, kind);
-        }
-
-        for (level, level_name) in CERVICAL_LEVELS.iter().enumerate() {
-            for load in LevelLoad::ALL {
-                for (axis, a) in AXES.iter().enumerate() {
-                    let (name, description, unit) = level_row(level_name, load, axis, a);
-                    add(
-                        name,
-                        description,
-                        Kind::RealOutput {
-                            unit,
-                            min: None,
-                            max: None,
-                            source: RealOutput::Level { level, load, axis },
-                        },
-                    );
-                }
-            }
-        }
-
-        for (i, muscle) in sim.model().muscles.iter().enumerate() {
-            let id = structured_identifier(&muscle.name);
-            let m = &muscle.name;
-            let unit_interval = |source| Kind::RealOutput {
-                unit: Unit::One,
-                min: Some(0.0),
-                max: Some(1.0),
-                source,
-            };
-            add(
-                format!("muscle.{id}.force"),
-                format!("Tendon force of muscle {m} [N]"),
+/// The rows of `output` for element `e` named `element` ("" for angles and scalars).
+fn output_rows(
+    output: Output,
+    layout: &OutputLayout,
+    e: usize,
+    element: &str,
+    rows: &mut Vec<(String, String, Kind)>,
+) {
+    let spec = output.spec();
+    let components: &[&str] = match spec.extent {
+        Extent::PerLevel => &AXES,
+        Extent::Angles => &ANGLES,
+        Extent::PerMuscle | Extent::PerCoordinate | Extent::Scalar => &[""],
+    };
+    for (c, component) in components.iter().enumerate() {
+        let name = [
+            Some(spec.group.to_string()),
+            (!element.is_empty()).then(|| structured_identifier(element)),
+            spec.suffix.map(str::to_string),
+            (!component.is_empty()).then(|| component.to_string()),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>()
+        .join(".");
+        let text = (spec.describe)(element, c);
+        let offset = layout.offset(output, e, c);
+        let (description, kind) = match spec.value {
+            Value::Real { unit, min, max } => (
+                with_unit(&text, unit),
                 Kind::RealOutput {
-                    unit: Unit::Newton,
-                    min: Some(0.0),
-                    max: None,
-                    source: RealOutput::MuscleForce(i),
+                    unit,
+                    min,
+                    max,
+                    source: offset,
                 },
-            );
-            add(
-                format!("muscle.{id}.activation"),
-                format!("Activation of muscle {m} [1]"),
-                unit_interval(RealOutput::MuscleActivation(i)),
-            );
-            add(
-                format!("muscle.{id}.active"),
-                format!("Active fraction MA of the motor units of muscle {m} (fatigue model) [1]"),
-                unit_interval(RealOutput::MuscleActive(i)),
-            );
-            add(
-                format!("muscle.{id}.fatigued"),
-                format!(
-                    "Fatigued fraction MF of the motor units of muscle {m} (fatigue model) [1]"
-                ),
-                unit_interval(RealOutput::MuscleFatigued(i)),
-            );
-        }
-
-        for (i, coordinate) in sim.controlled_coordinates().iter().enumerate() {
-            add(
-                format!("unmet_torque.{}", structured_identifier(coordinate)),
-                format!(
-                    "Torque about coordinate {coordinate} that the muscles could not supply \
-                     (carried by the reserve actuator) [N.m]"
-                ),
-                Kind::RealOutput {
-                    unit: Unit::NewtonMetre,
-                    min: None,
-                    max: None,
-                    source: RealOutput::UnmetTorque(i),
-                },
-            );
-        }
-        add(
-            "posture_held".to_string(),
-            format!(
-                "True while the muscles alone hold the posture: every unmet torque within {} % \
-                 of the torque required there plus {} N.m",
-                POSTURE_UNMET_FRACTION * 100.0,
-                POSTURE_UNMET_ALLOWANCE
             ),
-            Kind::BooleanOutput(BooleanOutput::PostureHeld),
-        );
-        for (axis, a) in ANGLES.iter().enumerate() {
-            add(
-                format!("head_orientation.{a}"),
-                format!(
-                    "Head (skull) {a} relative to the seat, about the model {} axis \
-                     (rotation R = Rz Rx Ry) [rad]",
-                    ["z (right)", "x (anterior)", "y (superior)"][axis]
-                ),
-                Kind::RealOutput {
-                    unit: Unit::Radian,
-                    min: None,
-                    max: None,
-                    source: RealOutput::HeadOrientation(axis),
-                },
-            );
-        }
-
-        for (axis, a) in ANGLES.iter().enumerate() {
-            add(
-                format!("head_orientation_error.{a}"),
-                format!(
-                    "head_orientation.{a} minus its value at the posture target, wrapped to \
-                     (-pi, pi]; nonzero when the head leaves the posture (failure_mode 1) [rad]"
-                ),
-                Kind::RealOutput {
-                    unit: Unit::Radian,
-                    min: None,
-                    max: None,
-                    source: RealOutput::HeadOrientationError(axis),
-                },
-            );
-        }
-        add(
-            "posture_error".to_string(),
-            "Angle of the rotation from the head's target orientation to its actual one; 0 \
-             while the posture is held exactly [rad]"
-                .to_string(),
-            Kind::RealOutput {
-                unit: Unit::Radian,
-                min: Some(0.0),
-                max: None,
-                source: RealOutput::PostureError,
-            },
-        );
-
-        VariableTable::from_rows(rows)
+            Value::Boolean => (text, Kind::BooleanOutput(offset)),
+        };
+        rows.push((name, description, kind));
     }
 }
 
@@ -931,8 +687,8 @@ mod tests {
                 }
                 Kind::RealOutput { source, .. } => {
                     let mut o = sim.outputs().clone();
-                    assert!(source.write(&mut o, 0.123));
-                    assert_eq!(source.read(&o), 0.123, "{}", v.name);
+                    assert!(AviatorNeck::write_real(source, &mut o, 0.123));
+                    assert_eq!(AviatorNeck::read_real(source, &o), 0.123, "{}", v.name);
                 }
                 _ => {}
             }

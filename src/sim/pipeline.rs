@@ -7,8 +7,9 @@ use nalgebra::Vector3;
 
 use super::step_error::{Stage, StepError, dynamics, path};
 use super::{
-    CERVICAL_JOINTS, CERVICAL_LEVELS, FailureMode, Inputs, Outputs, POSTURE_ERROR_ALLOWANCE,
-    Parameters, SimError, State, SuprahyoidMode, rotation_angle, wrap_angle, zxy_angles,
+    CERVICAL_JOINTS, CERVICAL_LEVELS, FailureMode, Inputs, Output, Outputs,
+    POSTURE_ERROR_ALLOWANCE, Parameters, SimError, State, SuprahyoidMode, rotation_angle,
+    wrap_angle, zxy_angles,
 };
 use crate::control::PdController;
 use crate::dynamics::kinematics::ensure_positions;
@@ -95,17 +96,18 @@ impl Pipeline {
             ),
             false => None,
         };
-        out.posture_held = self.sharing.solve(
+        let held = self.sharing.solve(
             &self.required.tau_red,
             &self.muscles.paths.moment_arm_reduced,
             &self.muscles.bounds,
             mass_factor,
         )?;
+        out.set_posture_held(held);
         report_unmet(
             &self.sharing,
             self.report.as_mut(),
             &body.reduced.coupling.independent,
-            &mut out.unmet_torque,
+            out.get_mut(Output::UnmetTorque),
         )?;
         clock.lap(4);
         let forces = self.sharing.forces().as_slice();
@@ -448,12 +450,14 @@ impl Control {
     /// [`POSTURE_ERROR_ALLOWANCE`] from its target also loses the posture.
     fn head_outputs(&self, dws: &DynamicsWorkspace, failure: FailureMode, out: &mut Outputs) {
         let head = &dws.x_ground_body[self.skull].rotation;
-        out.head_orientation = zxy_angles(head);
-        out.head_orientation_error =
-            (out.head_orientation - self.head_target_angles).map(wrap_angle);
-        out.posture_error = rotation_angle(&(self.head_target.transpose() * head));
-        if failure == FailureMode::HeadMoves {
-            out.posture_held &= out.posture_error <= POSTURE_ERROR_ALLOWANCE;
+        let angles = zxy_angles(head);
+        let error = rotation_angle(&(self.head_target.transpose() * head));
+        out.set_vector(Output::HeadOrientation, 0, &angles);
+        let off_target = (angles - self.head_target_angles).map(wrap_angle);
+        out.set_vector(Output::HeadOrientationError, 0, &off_target);
+        out.get_mut(Output::PostureError)[0] = error;
+        if failure == FailureMode::HeadMoves && !(error <= POSTURE_ERROR_ALLOWANCE) {
+            out.set_posture_held(false);
         }
     }
 }
@@ -639,10 +643,13 @@ impl Fatigue {
         state: &mut State,
         out: &mut Outputs,
     ) -> Result<(), StepError> {
+        let layout = *out.layout();
+        let at = |o, m| layout.offset(o, m, 0);
+        let values = out.values_mut();
         for (m, (b, &f)) in bounds.iter().zip(forces).enumerate() {
             let a = b.activation(f);
-            out.muscle_force[m] = f;
-            out.muscle_activation[m] = a;
+            values[at(Output::MuscleForce, m)] = f;
+            values[at(Output::MuscleActivation, m)] = a;
             state.activation[m] = a;
             let muscle = &mut self.muscles[m];
             let stepped = if dt == self.model.step() {
@@ -656,8 +663,8 @@ impl Fatigue {
                 muscle: model.muscles[m].name.clone(),
                 source,
             })?;
-            out.muscle_active[m] = muscle.active();
-            out.muscle_fatigued[m] = muscle.fatigued();
+            values[at(Output::MuscleActive, m)] = muscle.active();
+            values[at(Output::MuscleFatigued, m)] = muscle.fatigued();
         }
         Ok(())
     }
@@ -805,10 +812,11 @@ impl Loads {
         )
         .map_err(dynamics(Stage::NetLoads))?;
         for (k, &j) in self.level_joints.iter().enumerate() {
-            out.level_reaction_force[k] = self.reactions[j].force_in_parent;
-            out.level_reaction_moment[k] = self.reactions[j].moment_in_parent;
-            out.level_net_force[k] = self.net_reactions[j].force_in_parent;
-            out.level_net_moment[k] = self.net_reactions[j].moment_in_parent;
+            let (r, n) = (&self.reactions[j], &self.net_reactions[j]);
+            out.set_vector(Output::LevelReactionForce, k, &r.force_in_parent);
+            out.set_vector(Output::LevelReactionMoment, k, &r.moment_in_parent);
+            out.set_vector(Output::LevelNetForce, k, &n.force_in_parent);
+            out.set_vector(Output::LevelNetMoment, k, &n.moment_in_parent);
         }
         Ok(())
     }

@@ -227,7 +227,7 @@ impl Holder {
         let out = self.sim.outputs();
         let (mut worst, mut which) = (0.0f64, String::new());
         for (u, name) in out
-            .unmet_torque
+            .unmet_torque()
             .iter()
             .zip(self.sim.controlled_coordinates())
         {
@@ -237,10 +237,10 @@ impl Holder {
             }
         }
         Ok((
-            out.posture_held,
+            out.posture_held(),
             which,
-            out.level_reaction_moment[7].z,
-            out.level_net_moment[7].z,
+            out.level_reaction_moment(7).z,
+            out.level_net_moment(7).z,
         ))
     }
 }
