@@ -388,10 +388,26 @@ impl OutputLayout {
 }
 
 /// The outputs of the last completed step, in one flat buffer.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Outputs {
     values: Vec<f64>,
     layout: OutputLayout,
+}
+
+impl Clone for Outputs {
+    fn clone(&self) -> Self {
+        Outputs {
+            values: self.values.clone(),
+            layout: self.layout,
+        }
+    }
+
+    /// A memcpy into the buffer already there (the FMU copies the outputs after every
+    /// `fmi2DoStep`): no allocation when the layouts agree.
+    fn clone_from(&mut self, source: &Self) {
+        self.values.clone_from(&source.values);
+        self.layout = source.layout;
+    }
 }
 
 impl Outputs {
