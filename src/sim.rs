@@ -467,13 +467,18 @@ impl Simulator {
         let inputs = Inputs::default();
         let n_muscles = model.muscles.len();
         let nr = pipe.control.q_ref.len();
-        // Start at rest in the target posture.
+        let mut rested = [0.0; MuscleFatigue::N_VALUES];
+        pipe.fatigue
+            .rested
+            .write_values(&mut rested)
+            .map_err(|e| SimError::BadState(e.to_string()))?;
+        // Start at rest in the target posture, every muscle rested.
         let state = State {
             time: start_time,
             steps: 0,
             q: pipe.control.q_ref.clone(),
             qd: vec![0.0; nr],
-            fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_muscles],
+            fatigue: rested.repeat(n_muscles),
             activation: vec![0.0; n_muscles],
         };
         let outputs = Outputs::new(OutputLayout::new(n_muscles, controlled.len()));
@@ -486,7 +491,6 @@ impl Simulator {
             controlled,
             pipe,
         };
-        sim.write_fatigue_state()?;
         // Outputs at the start: the pipeline evaluated at the initial state, without advancing.
         sim.pipe
             .evaluate(&sim.model, &sim.inputs, &sim.state, &mut sim.outputs)
@@ -630,15 +634,14 @@ impl Simulator {
                 "state sizes differ from this model's".into(),
             ));
         }
-        let mut fatigue = self.pipe.fatigue.muscles.clone();
-        for (m, f) in fatigue.iter_mut().enumerate() {
-            let k = MuscleFatigue::N_VALUES;
-            f.read_values(&state.fatigue[m * k..(m + 1) * k])
-                .map_err(|e| {
-                    SimError::BadState(format!("muscle {}: {e}", self.model.muscles[m].name))
-                })?;
+        // Checked once here; the fatigue stage then reads its own state unchecked.
+        let values = state.fatigue.chunks_exact(MuscleFatigue::N_VALUES);
+        for (m, v) in values.enumerate() {
+            let mut muscle = self.pipe.fatigue.rested;
+            muscle.read_values(v).map_err(|e| {
+                SimError::BadState(format!("muscle {}: {e}", self.model.muscles[m].name))
+            })?;
         }
-        self.pipe.fatigue.muscles = fatigue;
         self.state = state.clone();
         self.pipe
             .evaluate(&self.model, &self.inputs, &self.state, &mut self.outputs)
@@ -646,13 +649,6 @@ impl Simulator {
                 time: self.state.time,
                 reason: e.to_string(),
             })
-    }
-
-    fn write_fatigue_state(&mut self) -> Result<(), SimError> {
-        self.pipe
-            .fatigue
-            .write(&mut self.state)
-            .map_err(|e| SimError::BadState(e.to_string()))
     }
 }
 

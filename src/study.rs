@@ -205,7 +205,7 @@ pub fn run_study(
         .iter()
         .enumerate()
         .fold(0, |best, (i, &g)| if g > gz[best] { i } else { best });
-    let (_, _, pattern) = regression(&activation_one, &o.muscle_activation());
+    let (_, _, pattern) = regression(&activation_one, o.muscle_activation());
     let samples = (n + 1) as f64;
     let high = high.max(1) as f64;
     Ok(StudyMetrics {

@@ -83,10 +83,10 @@ impl Pipeline {
         clock.lap(0);
         self.required.forces(model, &base, state, body)?;
         clock.lap(1);
-        self.fatigue.read(state)?;
         self.muscles.paths(model, body)?;
         clock.lap(2);
-        self.muscles.bounds(&self.fatigue.muscles)?;
+        self.fatigue.capacities(state, &mut self.muscles.capacity)?;
+        self.muscles.bounds()?;
         clock.lap(3);
         let mass_factor = match self.sharing.needs_mass_factor() {
             true => Some(
@@ -135,7 +135,6 @@ impl Pipeline {
         clock.lap(7);
         if dt > 0.0 {
             self.motion.integrate(state, dt)?;
-            self.fatigue.write(state)?;
             if state.q.iter().chain(&state.qd).any(|v| !v.is_finite()) {
                 return Err(StepError::NonFinite);
             }
@@ -154,10 +153,7 @@ impl Pipeline {
         out: &mut Outputs,
     ) -> Result<(), StepError> {
         let mut copy = state.clone();
-        let fatigue = self.fatigue.muscles.clone();
-        self.step(model, inputs, &mut copy, out, 0.0, &mut NoClock)?;
-        self.fatigue.muscles = fatigue;
-        Ok(())
+        self.step(model, inputs, &mut copy, out, 0.0, &mut NoClock)
     }
 
     /// Builds the pipeline of `model` (the assembled pilot) under `params`; also returns the
@@ -221,7 +217,7 @@ impl Pipeline {
         let fatigue_model = FatigueModel::from_settings(&params.fatigue)
             .and_then(|m| FixedStepFatigue::new(m, params.internal_step))
             .map_err(|e| model_err("fatigue", e))?;
-        let fatigue = vec![MuscleFatigue::rested(fatigue_model.model()); n_muscles];
+        let rested = MuscleFatigue::rested(fatigue_model.model());
 
         let joint = |name: &str| {
             model
@@ -290,7 +286,7 @@ impl Pipeline {
             report,
             fatigue: Fatigue {
                 model: fatigue_model,
-                muscles: fatigue,
+                rested,
             },
             motion: Motion {
                 round_off_residual: ROUND_OFF_RESIDUAL,
@@ -456,7 +452,9 @@ impl Control {
         let off_target = (angles - self.head_target_angles).map(wrap_angle);
         out.set_vector(Output::HeadOrientationError, 0, &off_target);
         out.get_mut(Output::PostureError)[0] = error;
-        if failure == FailureMode::HeadMoves && !(error <= POSTURE_ERROR_ALLOWANCE) {
+        // NaN loses the posture too.
+        let within = error <= POSTURE_ERROR_ALLOWANCE;
+        if failure == FailureMode::HeadMoves && !within {
             out.set_posture_held(false);
         }
     }
@@ -536,11 +534,9 @@ impl Muscles {
             .map_err(path(Stage::MusclePaths))
     }
 
-    /// Force bounds from the paths and each muscle's fatigue capacity.
-    fn bounds(&mut self, fatigue: &[MuscleFatigue]) -> Result<(), StepError> {
-        for (c, f) in self.capacity.iter_mut().zip(fatigue) {
-            *c = f.capacity();
-        }
+    /// Force bounds from the paths and each muscle's fatigue capacity ([`Muscles::capacity`],
+    /// set by the fatigue stage).
+    fn bounds(&mut self) -> Result<(), StepError> {
         compute_bounds_in_passes(
             &self.hill,
             &self.paths.length,
@@ -604,36 +600,47 @@ fn report_unmet(
     Ok(())
 }
 
-/// Stage 6: activation (eq. 8) drives each muscle's fatigue compartments over the step.
+/// Stage 6: activation (eq. 8) drives each muscle's fatigue compartments over the step. The
+/// compartments live in the state only ([`State::fatigue`], [`MuscleFatigue::N_VALUES`] per
+/// muscle): each is read, stepped and written back in place, so a run restored from a saved
+/// state follows exactly the arithmetic of the run that saved it.
 #[derive(Debug)]
 pub(super) struct Fatigue {
     /// The fatigue model, with its propagators over the internal step.
     model: FixedStepFatigue,
-    /// Each muscle's compartments during the step; the state holds them between steps.
-    pub(super) muscles: Vec<MuscleFatigue>,
+    /// A rested muscle of this model (its fibre-group split), into which each muscle's values
+    /// are read.
+    pub(super) rested: MuscleFatigue,
 }
 
 impl Fatigue {
-    /// Reads the compartments from the state. They come from the state each step, so a run
-    /// restored from a saved state follows exactly the same arithmetic as the run that saved
-    /// it; the state was written by this pipeline or checked by `Simulator::set_state`.
-    fn read(&mut self, state: &State) -> Result<(), StepError> {
+    /// The compartments of one muscle from its values in the state, written by this stage or
+    /// checked by `Simulator::set_state`.
+    fn muscle(&self, values: &[f64]) -> Result<MuscleFatigue, StepError> {
         const K: usize = MuscleFatigue::N_VALUES;
-        for (f, v) in self.muscles.iter_mut().zip(state.fatigue.chunks_exact(K)) {
-            let v: &[f64; K] = v.try_into().map_err(|_| StepError::Fatigue {
-                muscle: String::new(),
-                source: crate::fatigue::FatigueError::WrongLength {
-                    expected: K,
-                    got: v.len(),
-                },
-            })?;
-            f.read_trusted_values(v);
+        let v: &[f64; K] = values.try_into().map_err(|_| StepError::Fatigue {
+            muscle: String::new(),
+            source: crate::fatigue::FatigueError::WrongLength {
+                expected: K,
+                got: values.len(),
+            },
+        })?;
+        let mut m = self.rested;
+        m.read_trusted_values(v);
+        Ok(m)
+    }
+
+    /// Each muscle's force capacity 1 − M_F (eq. 21 of Michaud et al. 2023) from the state.
+    fn capacities(&self, state: &State, capacity: &mut [f64]) -> Result<(), StepError> {
+        let values = state.fatigue.chunks_exact(MuscleFatigue::N_VALUES);
+        for (c, v) in capacity.iter_mut().zip(values) {
+            *c = self.muscle(v)?.capacity();
         }
         Ok(())
     }
 
-    /// Muscle forces and activations at the `bounds` into `out` and `state`, and the
-    /// compartments advanced by `dt` (s) under those activations (0: not advanced).
+    /// Muscle forces and activations at the `bounds` into `out` and `state`, and each muscle's
+    /// compartments in `state` advanced by `dt` (s) under its activation (0: not advanced).
     fn advance(
         &mut self,
         model: &Model,
@@ -646,12 +653,13 @@ impl Fatigue {
         let layout = *out.layout();
         let at = |o, m| layout.offset(o, m, 0);
         let values = out.values_mut();
-        for (m, (b, &f)) in bounds.iter().zip(forces).enumerate() {
+        let compartments = state.fatigue.chunks_exact_mut(MuscleFatigue::N_VALUES);
+        for (m, ((b, &f), v)) in bounds.iter().zip(forces).zip(compartments).enumerate() {
             let a = b.activation(f);
             values[at(Output::MuscleForce, m)] = f;
             values[at(Output::MuscleActivation, m)] = a;
             state.activation[m] = a;
-            let muscle = &mut self.muscles[m];
+            let mut muscle = self.muscle(v)?;
             let stepped = if dt == self.model.step() {
                 muscle.step_fixed(&self.model, a)
             } else if dt > 0.0 {
@@ -659,24 +667,14 @@ impl Fatigue {
             } else {
                 Ok(())
             };
-            stepped.map_err(|source| StepError::Fatigue {
-                muscle: model.muscles[m].name.clone(),
-                source,
-            })?;
+            stepped
+                .and_then(|()| muscle.write_values(v))
+                .map_err(|source| StepError::Fatigue {
+                    muscle: model.muscles[m].name.clone(),
+                    source,
+                })?;
             values[at(Output::MuscleActive, m)] = muscle.active();
             values[at(Output::MuscleFatigued, m)] = muscle.fatigued();
-        }
-        Ok(())
-    }
-
-    /// Writes the compartments into the state.
-    pub(super) fn write(&self, state: &mut State) -> Result<(), StepError> {
-        const K: usize = MuscleFatigue::N_VALUES;
-        for (f, v) in self.muscles.iter().zip(state.fatigue.chunks_exact_mut(K)) {
-            f.write_values(v).map_err(|source| StepError::Fatigue {
-                muscle: String::new(),
-                source,
-            })?;
         }
         Ok(())
     }
