@@ -9,8 +9,8 @@ mod hyoid_csv;
 use std::hint::black_box;
 
 use aviator_neck::dynamics::{
-    BaseMotion, CouplingMode, DynamicsWorkspace, JointReaction, ReducedDynamics, bushing_forces,
-    crba, forward_kinematics, joint_reactions, rnea,
+    BaseMotion, CouplingMode, DynamicsWorkspace, FreeForces, JointReaction, ReducedDynamics,
+    bushing_forces, crba, forward_kinematics, joint_reactions, rnea,
 };
 use aviator_neck::muscle::path::{PathWorkspace, muscle_paths};
 use aviator_neck::spatial::SpatialForce;
@@ -141,6 +141,7 @@ fn bench(c: &mut Criterion) {
                 &s.rd.qdd_full,
                 &s.base,
                 Some(&wrench),
+                FreeForces::Recompute,
                 &mut s.ws,
                 &mut tau,
                 &mut reactions,
@@ -181,6 +182,7 @@ fn bench(c: &mut Criterion) {
                 &s.rd.qdd_full,
                 &s.base,
                 Some(&wrench),
+                FreeForces::Recompute,
                 &mut s.ws,
                 &mut tau,
                 &mut reactions,

@@ -5,8 +5,8 @@ mod dynamics_models;
 
 use alloc_counter::count_allocations;
 use aviator_neck::dynamics::{
-    BaseMotion, CouplingMode, DynamicsWorkspace, JointReaction, ReducedDynamics, bushing_forces,
-    crba, forward_kinematics, joint_reactions, rnea, semi_implicit_euler,
+    BaseMotion, CouplingMode, DynamicsWorkspace, FreeForces, JointReaction, ReducedDynamics,
+    bushing_forces, crba, forward_kinematics, joint_reactions, rnea, semi_implicit_euler,
 };
 use aviator_neck::muscle::path::{PathWorkspace, muscle_paths};
 use aviator_neck::spatial::SpatialForce;
@@ -69,6 +69,7 @@ fn a_dynamics_step_allocates_nothing() {
                 &rd.qdd_full,
                 &base,
                 Some(&wrench),
+                FreeForces::Recompute,
                 &mut ws,
                 &mut tau,
                 &mut reactions,

@@ -5,9 +5,9 @@
 mod dynamics_models;
 
 use aviator_neck::dynamics::{
-    BaseMotion, CouplingMode, DynamicsError, DynamicsWorkspace, JointReaction, ReducedDynamics,
-    bushing_forces, crba, forward_kinematics, generalized_forces, joint_reactions, rnea,
-    semi_implicit_euler,
+    BaseMotion, CouplingMode, DynamicsError, DynamicsWorkspace, FreeForces, JointReaction,
+    ReducedDynamics, bushing_forces, crba, forward_kinematics, generalized_forces, joint_reactions,
+    rnea, semi_implicit_euler,
 };
 use aviator_neck::model::{Bushing, Function, Model};
 use aviator_neck::muscle::path::{PathWorkspace, muscle_paths};
@@ -326,6 +326,7 @@ fn rotating_base_loads_a_point_mass_centripetally() {
         &[0.0],
         &base,
         None,
+        FreeForces::Recompute,
         &mut ws,
         &mut tau,
         &mut reactions,
@@ -362,6 +363,7 @@ fn static_hanging_chain_reaction_is_its_weight() {
         &[0.0; 3],
         &base,
         None,
+        FreeForces::Recompute,
         &mut ws,
         &mut tau,
         &mut reactions,
@@ -556,6 +558,7 @@ fn muscle_wrenches_give_the_moment_arm_torques_and_balance_the_reactions() {
         &zeros,
         &base,
         Some(&wrench),
+        FreeForces::Recompute,
         &mut ws,
         &mut tau,
         &mut reactions,

@@ -5,8 +5,8 @@
 mod dynamics_models;
 
 use aviator_neck::dynamics::{
-    BaseMotion, CoordinateRole, CouplingMode, DynamicsWorkspace, JointReaction, ReducedDynamics,
-    bushing_forces, joint_reactions, rnea,
+    BaseMotion, CoordinateRole, CouplingMode, DynamicsError, DynamicsWorkspace, FreeForces,
+    JointReaction, ReducedDynamics, bushing_forces, joint_reactions, rnea,
 };
 use aviator_neck::model::{JointKind, Model};
 use aviator_neck::muscle::path::{PathWorkspace, muscle_paths};
@@ -372,6 +372,7 @@ fn c7_t1_compression_is_the_weight_above_and_linear_in_g() {
             &zeros,
             &base,
             None,
+            FreeForces::Recompute,
             &mut ws,
             &mut tau,
             &mut reactions,
@@ -435,6 +436,7 @@ fn muscle_loads_close_the_free_body_balance_above_t1() {
         &zeros,
         &base,
         Some(&wrench),
+        FreeForces::Recompute,
         &mut ws,
         &mut tau,
         &mut reactions,
@@ -650,6 +652,7 @@ fn superposed_joint_reactions_equal_a_full_rnea_with_the_wrenches() {
             &qdd,
             &base,
             Some(&f_ext),
+            FreeForces::Reuse,
             &mut ws,
             &mut tau_sup,
             &mut sup,
@@ -664,6 +667,7 @@ fn superposed_joint_reactions_equal_a_full_rnea_with_the_wrenches() {
             &qdd,
             &base,
             Some(&f_ext),
+            FreeForces::Recompute,
             &mut fresh,
             &mut tau_full,
             &mut full,
@@ -699,6 +703,7 @@ fn superposed_joint_reactions_equal_a_full_rnea_with_the_wrenches() {
             &qdd,
             &base,
             None,
+            FreeForces::Reuse,
             &mut ws,
             &mut tau_sup,
             &mut sup,
@@ -706,20 +711,44 @@ fn superposed_joint_reactions_equal_a_full_rnea_with_the_wrenches() {
         .unwrap();
         assert!(ws.reactions_superposed());
         assert_eq!(tau_sup, tau_id);
-        // Another q̈ (as after a forward dynamics) must not reuse them.
+        // Another q̈ (as after a forward dynamics) cannot reuse them: asked to, the reactions
+        // refuse; recomputed, they run the full RNEA.
         qdd[cp.independent[0]] += 1.0;
-        joint_reactions(
+        let mut reactions = |free| {
+            joint_reactions(
+                &model,
+                &q,
+                &qd,
+                &qdd,
+                &base,
+                None,
+                free,
+                &mut ws,
+                &mut tau_sup,
+                &mut sup,
+            )
+        };
+        assert_eq!(
+            reactions(FreeForces::Reuse),
+            Err(DynamicsError::StaleFreeForces)
+        );
+        reactions(FreeForces::Recompute).unwrap();
+        assert!(!ws.reactions_superposed());
+        // Nor after the kinematics moved on to another q.
+        let mut q2 = q.clone();
+        q2[cp.independent[1]] += 0.01;
+        let stale = joint_reactions(
             &model,
-            &q,
+            &q2,
             &qd,
             &qdd,
             &base,
-            None,
+            Some(&f_ext),
+            FreeForces::Reuse,
             &mut ws,
             &mut tau_sup,
             &mut sup,
-        )
-        .unwrap();
-        assert!(!ws.reactions_superposed());
+        );
+        assert_eq!(stale, Err(DynamicsError::StaleFreeForces));
     }
 }

@@ -39,7 +39,7 @@ pub use forward::ReducedDynamics;
 pub use generalized::generalized_forces;
 pub use integrate::semi_implicit_euler;
 pub use kinematics::{forward_kinematics, forward_kinematics_positions};
-pub use reactions::{JointReaction, SpinalLoad, joint_reactions};
+pub use reactions::{FreeForces, JointReaction, SpinalLoad, joint_reactions};
 pub use required::{RequiredForces, required_forces};
 pub use rnea::rnea;
 pub use workspace::DynamicsWorkspace;
@@ -130,4 +130,12 @@ pub enum DynamicsError {
     /// A setting the dynamics cannot run with, with the bound it breaks.
     #[error("{0}")]
     Unstable(String),
+    /// [`FreeForces::Reuse`] was asked for, but the workspace's last wrench-free RNEA ran at
+    /// another state (q, q̇, q̈ or base motion) or none has run since the kinematics changed.
+    #[error(
+        "joint reactions: the wrench-free joint forces to reuse are not those of this state \
+         (run rnea without external wrenches at the same q, qd, qdd and base motion first, or \
+         use FreeForces::Recompute)"
+    )]
+    StaleFreeForces,
 }

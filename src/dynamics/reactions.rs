@@ -66,16 +66,26 @@ impl JointReaction {
     }
 }
 
+/// How [`joint_reactions`] gets the joint forces: the caller says which algorithm runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FreeForces {
+    /// A full RNEA with the wrenches.
+    Recompute,
+    /// Superposition on the wrench-free joint forces of the last [`rnea`](super::rnea::rnea) on
+    /// the workspace without external wrenches, which the caller ran at exactly this state (the
+    /// simulator's inverse dynamics of stage 3, when stage 7 kept its accelerations). Only the
+    /// external wrenches' subtree sums are subtracted (the RNEA is linear in them; a few
+    /// additions and one transform per joint); the result agrees with a full RNEA to round-off,
+    /// not bit for bit. The claim is checked (same bits of q, q̇, q̈ and `base`; the kinematics
+    /// clear the stored forces when they recompute) and refused with
+    /// [`DynamicsError::StaleFreeForces`] if it does not hold.
+    Reuse,
+}
+
 /// Reaction at every joint (`out[j]` for joint j) for the motion (q, q̇, q̈) (full vectors) with
 /// the seat moving as `base` and the wrenches `f_ext` applied to the bodies (ground coordinates
-/// about the ground origin; muscle forces as point forces, bushings). `tau_scratch` receives the
-/// generalized forces the joints carry (full vector).
-///
-/// When the last [`rnea`](super::rnea::rnea) on `ws` ran without external wrenches at exactly this state (same
-/// bits of q, q̇, q̈ and `base`; the simulator's inverse dynamics just before), its joint
-/// forces are reused and only the external wrenches' subtree sums are subtracted (the RNEA is
-/// linear in them; a few additions and one transform per joint); otherwise a full RNEA runs. The two agree to round-off
-/// ([`DynamicsWorkspace::reactions_superposed`] tells which one ran).
+/// about the ground origin; muscle forces as point forces, bushings), the joint forces found as
+/// `free` says. `tau_scratch` receives the generalized forces the joints carry (full vector).
 #[allow(clippy::too_many_arguments)]
 pub fn joint_reactions(
     model: &Model,
@@ -84,6 +94,7 @@ pub fn joint_reactions(
     qdd: &[f64],
     base: &BaseMotion,
     f_ext: Option<&[SpatialForce]>,
+    free: FreeForces,
     ws: &mut DynamicsWorkspace,
     tau_scratch: &mut [f64],
     out: &mut [JointReaction],
@@ -92,12 +103,16 @@ pub fn joint_reactions(
     check_inputs(model, ws, [q, qd, qdd, tau_scratch], f_ext)?;
     // Recomputes the kinematics (and so clears the wrench-free forces) if (q, q̇) changed.
     ensure_velocities(ws, q, qd);
-    ws.reactions_superposed = free_forces_match(ws, qdd, base);
-    if ws.reactions_superposed {
-        rnea_superposed(ws, f_ext, tau_scratch);
-    } else {
-        rnea_core(ws, qdd, base, f_ext, tau_scratch);
+    match free {
+        FreeForces::Reuse => {
+            if !free_forces_match(ws, qdd, base) {
+                return Err(DynamicsError::StaleFreeForces);
+            }
+            rnea_superposed(ws, f_ext, tau_scratch);
+        }
+        FreeForces::Recompute => rnea_core(ws, qdd, base, f_ext, tau_scratch),
     }
+    ws.reactions_superposed = free == FreeForces::Reuse;
     for (j, r) in out.iter_mut().enumerate() {
         *r = reaction_of(ws, j);
     }

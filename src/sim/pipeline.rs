@@ -14,9 +14,9 @@ use super::{
 use crate::control::PdController;
 use crate::dynamics::kinematics::ensure_positions;
 use crate::dynamics::{
-    BaseMotion, CoordinateLimits, Coupling, CouplingMode, DynamicsWorkspace, JointReaction,
-    ReducedDynamics, RequiredForces, joint_reactions, required_forces, semi_implicit_euler,
-    stable_frequency,
+    BaseMotion, CoordinateLimits, Coupling, CouplingMode, DynamicsWorkspace, FreeForces,
+    JointReaction, ReducedDynamics, RequiredForces, joint_reactions, required_forces,
+    semi_implicit_euler, stable_frequency,
 };
 use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
 use crate::load_sharing::{CoordinateSharing, LoadSharing, Settings as LoadSharingSettings};
@@ -774,10 +774,12 @@ impl Loads {
         forces: &[f64],
         out: &mut Outputs,
     ) -> Result<(), StepError> {
-        let qdd_full = if full_forward {
-            &body.reduced.qdd_full
+        // Stage 3's inverse dynamics ran without wrenches at this state; unless stage 7 replaced
+        // its accelerations, its joint forces are reused (the wrenches superposed on them).
+        let (qdd_full, free) = if full_forward {
+            (&body.reduced.qdd_full, FreeForces::Recompute)
         } else {
-            &body.qdd
+            (&body.qdd, FreeForces::Reuse)
         };
         self.wrench.copy_from_slice(&body.dws.bushing_wrench);
         paths
@@ -790,6 +792,7 @@ impl Loads {
             qdd_full,
             base,
             Some(&self.wrench),
+            free,
             &mut body.dws,
             &mut self.tau_full,
             &mut self.reactions,
@@ -804,6 +807,7 @@ impl Loads {
             qdd_full,
             base,
             None,
+            free,
             &mut body.dws,
             &mut self.tau_full,
             &mut self.net_reactions,
