@@ -8,7 +8,7 @@ use super::error::ElbowError;
 use super::static_hold::available_moment;
 use crate::dynamics::{BaseMotion, DynamicsWorkspace, forward_kinematics_positions, rnea};
 use crate::model::Model;
-use crate::model::elbow::{ELBOW_FLEXION, mobl_elbow};
+use crate::model::elbow::{ArmPosture, ELBOW_FLEXION, mobl_elbow};
 use crate::muscle::hill::HillMuscle;
 use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::spatial::SpatialForce;
@@ -22,7 +22,7 @@ pub const DUMBBELL_SHARE_OF_MVC: f64 = 0.65;
 /// The body whose centre of mass carries the dumbbell (the paper's Fig. 2).
 const HAND: &str = "hand";
 
-/// The elbow at one angle, the other coordinates locked at the file's default pose.
+/// The elbow at one angle, the other coordinates locked.
 #[derive(Debug, Clone)]
 pub struct ElbowAtAngle {
     /// Elbow flexion (rad).
@@ -38,8 +38,14 @@ pub struct ElbowAtAngle {
 }
 
 impl ElbowAtAngle {
-    /// The MoBL-ARMS 41 seven-muscle elbow at flexion `angle` (rad), in [0, 2.269].
+    /// The MoBL-ARMS 41 seven-muscle elbow at flexion `angle` (rad), in [0, 2.269], the other
+    /// coordinates at the paper's posture ([`ArmPosture::MICHAUD_2023`]).
     pub fn mobl(angle: f64) -> Result<Self, ElbowError> {
+        Self::mobl_in(angle, &ArmPosture::MICHAUD_2023)
+    }
+
+    /// As [`ElbowAtAngle::mobl`], the other coordinates at `posture`.
+    pub fn mobl_in(angle: f64, posture: &ArmPosture) -> Result<Self, ElbowError> {
         if !(0.0..=2.269).contains(&angle) {
             return Err(ElbowError::Setting {
                 name: "elbow angle",
@@ -47,7 +53,13 @@ impl ElbowAtAngle {
                 range: "[0, 2.269] rad",
             });
         }
-        let (model, _report) = mobl_elbow()?;
+        let (mut model, _report) = mobl_elbow()?;
+        posture
+            .apply(&mut model)
+            .map_err(|name| ElbowError::Missing {
+                what: "coordinate",
+                name: name.to_string(),
+            })?;
         Self::from_model(&model, angle)
     }
 
