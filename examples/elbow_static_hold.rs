@@ -1,6 +1,7 @@
-//! The static hold of Michaud et al. 2023 (§2.1.3) on the uncalibrated MoBL-ARMS 41 elbow, for
-//! the 2M and 7M models: the dumbbell at 65 % of each model's own MVC at 50° of flexion, held
-//! until the available maximum elbow moment falls below the required one.
+//! The static hold of Michaud et al. 2023 (§2.1.3) on the *uncalibrated* MoBL-ARMS 41 elbow at
+//! the paper's posture, for the 2M and 7M models: the dumbbell at 65 % of each model's own MVC at
+//! 50° of flexion, held until the available maximum elbow moment falls below the required one.
+//! The calibrated study of all three models is `examples/elbow_study.rs`.
 //!
 //! `cargo run --release --example elbow_static_hold [OUT_DIR]` writes
 //! `OUT_DIR/static_hold_2M.csv` and `static_hold_7M.csv` (default `target/elbow`) and prints
@@ -60,7 +61,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         dt: 0.01,
         max_time: 600.0,
         criterion: Criterion::SumForceSquared,
-        fatigue: preset.model,
     };
     println!(
         "elbow at {STATIC_HOLD_ANGLE_DEG}°: own-weight moment {:.3} N·m, {:.4} N·m per kg at the hand",
@@ -95,7 +95,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "{label}: passive moment {passive:.3} N·m, flexors' active maximum {active:.2} N·m, relative active load {:.4}",
             (required - passive) / active
         );
-        let run = static_hold(actuators, required, &settings)?;
+        let run = static_hold(
+            actuators,
+            &vec![preset.model; actuators.len()],
+            required,
+            &settings,
+        )?;
         let path = out_dir.join(format!("static_hold_{label}.csv"));
         write_csv(&path, &names, &run)?;
         match run.failure_time {
@@ -129,6 +134,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (label, actuators, criterion) in cases {
         let run = static_hold(
             actuators,
+            &vec![preset.model; actuators.len()],
             required_7m,
             &HoldSettings {
                 criterion,

@@ -1,4 +1,5 @@
-//! The static hold of Michaud et al. 2023 on the uncalibrated MoBL-ARMS 41 elbow (2M and 7M):
+//! The static hold of Michaud et al. 2023 on the uncalibrated MoBL-ARMS 41 elbow at the paper's
+//! posture (2M and 7M):
 //! fatigue only rises, the available moment only falls, failure comes, and it comes where the
 //! available moment meets the required one; a one-muscle hold fails when the fatigue library
 //! alone says it must, and near the 3CCr closed form.
@@ -16,12 +17,11 @@ use aviator_neck::muscle::hill::HillMuscle;
 
 const DT: f64 = 0.01;
 
-fn settings(fatigue: FatigueModel) -> HoldSettings {
+fn settings() -> HoldSettings {
     HoldSettings {
         dt: DT,
         max_time: 600.0,
         criterion: Criterion::SumForceSquared,
-        fatigue,
     }
 }
 
@@ -122,7 +122,13 @@ fn two_and_seven_muscle_holds_fatigue_and_fail_where_the_moments_meet() {
             required < mvc && required > 0.5 * mvc,
             "{label}: {required} of {mvc}"
         );
-        let run = static_hold(&actuators, required, &settings(fatigue)).unwrap();
+        let run = static_hold(
+            &actuators,
+            &vec![fatigue; actuators.len()],
+            required,
+            &settings(),
+        )
+        .unwrap();
         assert!((run.samples[0].available - mvc).abs() < 1e-9 * mvc);
         check_hold(label, &actuators, &run);
     }
@@ -141,6 +147,7 @@ fn one_muscle_hold_fails_when_the_fatigue_library_alone_says() {
             minimum_activation: 0.0,
         },
         length: 0.3,
+        speed: 0.0,
         moment_arm: 0.04,
     };
     let (f, r) = (0.01, 0.002);
@@ -148,7 +155,13 @@ fn one_muscle_hold_fails_when_the_fatigue_library_alone_says() {
     let fresh = actuator.bounds(1.0).unwrap();
     let tl = 0.6;
     let required = actuator.moment_arm * fresh.force_at_activation(tl);
-    let run = static_hold(std::slice::from_ref(&actuator), required, &settings(model)).unwrap();
+    let run = static_hold(
+        std::slice::from_ref(&actuator),
+        &[model],
+        required,
+        &settings(),
+    )
+    .unwrap();
     check_hold("one muscle", std::slice::from_ref(&actuator), &run);
     let t_hold = run.failure_time.unwrap();
     // Until the failing step, where F_max no longer reaches the required force.
@@ -190,11 +203,16 @@ fn out_of_range_inputs_are_refused_by_name() {
     let fatigue = find_preset("rakshit-2021-elbow-flexor-male").unwrap().model;
     let bad_step = HoldSettings {
         dt: 0.0,
-        ..settings(fatigue)
+        ..settings()
     };
-    let e = static_hold(&arm.muscles, 30.0, &bad_step).unwrap_err();
+    let models = vec![fatigue; arm.muscles.len()];
+    let e = static_hold(&arm.muscles, &models, 30.0, &bad_step).unwrap_err();
     assert!(e.to_string().contains("dt"), "{e}");
-    let e = static_hold(&arm.muscles, -1.0, &settings(fatigue)).unwrap_err();
+    let e = static_hold(&arm.muscles, &models, -1.0, &settings()).unwrap_err();
+    assert!(e.to_string().contains("required"), "{e}");
+    let e = static_hold(&arm.muscles, &models[..3], 30.0, &settings()).unwrap_err();
+    assert!(e.to_string().contains("fatigue models"), "{e}");
+    let e = static_hold(&arm.muscles, &models, f64::NAN, &settings()).unwrap_err();
     assert!(e.to_string().contains("required"), "{e}");
     let e = ElbowAtAngle::mobl(3.0).unwrap_err();
     assert!(e.to_string().contains("elbow angle"), "{e}");
@@ -214,10 +232,11 @@ fn seven_muscle_failure_time_does_not_depend_on_the_criterion() {
     let time = |criterion| {
         static_hold(
             &arm.muscles,
+            &vec![fatigue; 7],
             required,
             &HoldSettings {
                 criterion,
-                ..settings(fatigue)
+                ..settings()
             },
         )
         .unwrap()

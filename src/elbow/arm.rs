@@ -1,5 +1,6 @@
-//! The MoBL-ARMS 41 elbow (the 7M muscles of `model::elbow`) frozen at one flexion angle: what a
-//! static hold needs from the path model and the multibody dynamics, computed once.
+//! The MoBL-ARMS 41 elbow (the 7M muscles of `model::elbow`) with the other coordinates locked:
+//! what the elbow tasks need from the path model and the multibody dynamics. [`ElbowArm`] at any
+//! angle, speed and acceleration (the curls); [`ElbowAtAngle`] frozen at one angle (a hold).
 
 use nalgebra::Vector3;
 
@@ -21,6 +22,272 @@ pub const DUMBBELL_SHARE_OF_MVC: f64 = 0.65;
 
 /// The body whose centre of mass carries the dumbbell (the paper's Fig. 2).
 const HAND: &str = "hand";
+
+/// Largest elbow flexion of the model (rad) (MoBL-ARMS 41's range).
+const MAX_FLEXION: f64 = 2.269;
+
+fn check_angle(angle: f64) -> Result<(), ElbowError> {
+    if (0.0..=MAX_FLEXION).contains(&angle) {
+        Ok(())
+    } else {
+        Err(ElbowError::Setting {
+            name: "elbow angle",
+            value: angle,
+            range: "[0, 2.269] rad",
+        })
+    }
+}
+
+fn posed_mobl(posture: &ArmPosture) -> Result<Model, ElbowError> {
+    let (mut model, _report) = mobl_elbow()?;
+    posture
+        .apply(&mut model)
+        .map_err(|name| ElbowError::Missing {
+            what: "coordinate",
+            name: name.to_string(),
+        })?;
+    Ok(model)
+}
+
+/// The arm at any elbow angle: the model, its workspaces, and a copy of it with the dumbbell
+/// as a point mass at the hand's centre of mass (so that inverse dynamics includes its inertia).
+#[derive(Debug, Clone)]
+pub struct ElbowArm {
+    model: Model,
+    ws: DynamicsWorkspace,
+    pws: PathWorkspace,
+    loaded: Option<(f64, Model, DynamicsWorkspace)>,
+    hill: Vec<HillMuscle>,
+    elbow: usize,
+    q: Vec<f64>,
+    zero: Vec<f64>,
+    tau: Vec<f64>,
+    table: Option<PathTable>,
+}
+
+/// Musculotendon lengths and moment arms tabulated over elbow flexion, for the curls: the path
+/// model with wrapping costs milliseconds per call on MoBL-ARMS 41, a table lookup nanoseconds.
+/// Between nodes each length is the cubic Hermite interpolant of the node lengths with slopes
+/// −(moment arm), and the moment arm is minus its derivative, so the two stay consistent
+/// (r = −dl/dq exactly along the interpolant).
+#[derive(Debug, Clone)]
+struct PathTable {
+    step: f64,
+    /// Per node: (lengths, moment arms) of every muscle.
+    nodes: Vec<(Vec<f64>, Vec<f64>)>,
+}
+
+impl PathTable {
+    fn lookup(&self, angle: f64, muscle: usize) -> (f64, f64) {
+        let last = self.nodes.len() - 1;
+        let x = (angle / self.step).clamp(0.0, last as f64);
+        let k = (x.floor() as usize).min(last - 1);
+        let t = x - k as f64;
+        let h = self.step;
+        let (l0, r0) = (self.nodes[k].0[muscle], self.nodes[k].1[muscle]);
+        let (l1, r1) = (self.nodes[k + 1].0[muscle], self.nodes[k + 1].1[muscle]);
+        let (d0, d1) = (-r0 * h, -r1 * h);
+        let (t2, t3) = (t * t, t * t * t);
+        let l = (2.0 * t3 - 3.0 * t2 + 1.0) * l0
+            + (t3 - 2.0 * t2 + t) * d0
+            + (-2.0 * t3 + 3.0 * t2) * l1
+            + (t3 - t2) * d1;
+        let dl = ((6.0 * t2 - 6.0 * t) * l0
+            + (3.0 * t2 - 4.0 * t + 1.0) * d0
+            + (-6.0 * t2 + 6.0 * t) * l1
+            + (3.0 * t2 - 2.0 * t) * d1)
+            / h;
+        (l, -dl)
+    }
+}
+
+/// The elbow at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmState {
+    /// The seven muscles, in the model's order.
+    pub muscles: Vec<Actuator>,
+    /// Elbow flexion moment the muscles must supply (N·m): the forearm's and hand's weight and
+    /// inertia, plus the dumbbell's if one is held.
+    pub required: f64,
+}
+
+impl ElbowArm {
+    /// The MoBL-ARMS 41 seven-muscle elbow at `posture`.
+    pub fn mobl(posture: &ArmPosture) -> Result<Self, ElbowError> {
+        Self::from_model(posed_mobl(posture)?)
+    }
+
+    /// `model` (with `elbow_flexion` and a `hand` body), its locked coordinates held at their
+    /// default values.
+    pub fn from_model(model: Model) -> Result<Self, ElbowError> {
+        let elbow = model
+            .coordinate_index(ELBOW_FLEXION)
+            .ok_or_else(|| ElbowError::Missing {
+                what: "coordinate",
+                name: ELBOW_FLEXION.to_string(),
+            })?;
+        model.body_index(HAND).ok_or_else(|| ElbowError::Missing {
+            what: "body",
+            name: HAND.to_string(),
+        })?;
+        let ws = DynamicsWorkspace::new(&model)?;
+        let pws = PathWorkspace::new(&model, &ws, None)?;
+        let hill = model
+            .muscles
+            .iter()
+            .map(HillMuscle::from_muscle)
+            .collect::<Result<Vec<_>, _>>()?;
+        let q: Vec<f64> = model.coordinates.iter().map(|c| c.default_value).collect();
+        let n = q.len();
+        Ok(ElbowArm {
+            model,
+            ws,
+            pws,
+            loaded: None,
+            hill,
+            elbow,
+            q,
+            zero: vec![0.0; n],
+            tau: vec![0.0; n],
+            table: None,
+        })
+    }
+
+    /// From now on, takes lengths and moment arms from a table over [0, 2.269] rad with nodes
+    /// every `step_deg` (deg), in (0, 5], built now with the path model; speeds are −r·q̇.
+    pub fn tabulate(&mut self, step_deg: f64) -> Result<(), ElbowError> {
+        if !(step_deg > 0.0 && step_deg <= 5.0) {
+            return Err(ElbowError::Setting {
+                name: "path table step (deg)",
+                value: step_deg,
+                range: "(0, 5]",
+            });
+        }
+        self.table = None;
+        let step = step_deg.to_radians();
+        let n = (MAX_FLEXION / step).ceil() as usize;
+        let step = MAX_FLEXION / n as f64;
+        let mut nodes = Vec::with_capacity(n + 1);
+        for k in 0..=n {
+            let s = self.state(k as f64 * step, 0.0, 0.0)?;
+            nodes.push((
+                s.muscles.iter().map(|a| a.length).collect(),
+                s.muscles.iter().map(|a| a.moment_arm).collect(),
+            ));
+        }
+        self.table = Some(PathTable { step, nodes });
+        Ok(())
+    }
+
+    /// The model (the dumbbell not included).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Holds a dumbbell of `mass` (kg) at the hand's centre of mass from now on (0: none).
+    pub fn set_dumbbell(&mut self, mass: f64) -> Result<(), ElbowError> {
+        if !(mass.is_finite() && mass >= 0.0) {
+            return Err(ElbowError::Setting {
+                name: "dumbbell mass (kg)",
+                value: mass,
+                range: "[0, inf)",
+            });
+        }
+        if mass == 0.0 {
+            self.loaded = None;
+            return Ok(());
+        }
+        if self.loaded.as_ref().is_some_and(|(m, _, _)| *m == mass) {
+            return Ok(());
+        }
+        let mut model = self.model.clone();
+        let hand = model.body_index(HAND).unwrap_or_default();
+        let b = &mut model.bodies[hand];
+        // A point mass at the hand's centre of mass: the centre stays, and so does the inertia
+        // about it.
+        b.mass += mass;
+        let ws = DynamicsWorkspace::new(&model)?;
+        self.loaded = Some((mass, model, ws));
+        Ok(())
+    }
+
+    /// The muscles and the required moment at elbow flexion `angle` (rad), speed (rad/s) and
+    /// acceleration (rad/s²).
+    pub fn state(&mut self, angle: f64, speed: f64, accel: f64) -> Result<ArmState, ElbowError> {
+        check_angle(angle)?;
+        for (name, v) in [
+            ("elbow speed (rad/s)", speed),
+            ("elbow acceleration", accel),
+        ] {
+            if !v.is_finite() {
+                return Err(ElbowError::Setting {
+                    name,
+                    value: v,
+                    range: "finite",
+                });
+            }
+        }
+        self.q[self.elbow] = angle;
+        let mut qd = self.zero.clone();
+        qd[self.elbow] = speed;
+        let mut qdd = self.zero.clone();
+        qdd[self.elbow] = accel;
+        let muscles = match &self.table {
+            Some(table) => self
+                .hill
+                .iter()
+                .enumerate()
+                .map(|(i, h)| {
+                    let (length, moment_arm) = table.lookup(angle, i);
+                    Actuator {
+                        hill: h.clone(),
+                        length,
+                        speed: -moment_arm * speed,
+                        moment_arm,
+                    }
+                })
+                .collect(),
+            None => {
+                muscle_paths(&self.model, &self.q, &qd, &mut self.ws, &mut self.pws)?;
+                self.hill
+                    .iter()
+                    .enumerate()
+                    .map(|(i, h)| Actuator {
+                        hill: h.clone(),
+                        length: self.pws.length[i],
+                        speed: self.pws.lengthening_speed[i],
+                        moment_arm: self.pws.moment_arm[(i, self.elbow)],
+                    })
+                    .collect()
+            }
+        };
+        let (model, ws) = match &mut self.loaded {
+            Some((_, m, w)) => (&*m, w),
+            None => (&self.model, &mut self.ws),
+        };
+        rnea(
+            model,
+            &self.q,
+            &qd,
+            &qdd,
+            &BaseMotion::at_rest(model.gravity),
+            None,
+            ws,
+            &mut self.tau,
+        )?;
+        Ok(ArmState {
+            muscles,
+            required: self.tau[self.elbow],
+        })
+    }
+
+    /// Elbow moment arm of each muscle at full extension, J(0°) (m) (the pivot of the paper's
+    /// eq. 14).
+    pub fn moment_arms_at_extension(&mut self) -> Result<Vec<f64>, ElbowError> {
+        let s = self.state(0.0, 0.0, 0.0)?;
+        Ok(s.muscles.iter().map(|a| a.moment_arm).collect())
+    }
+}
 
 /// The elbow at one angle, the other coordinates locked.
 #[derive(Debug, Clone)]
@@ -46,83 +313,36 @@ impl ElbowAtAngle {
 
     /// As [`ElbowAtAngle::mobl`], the other coordinates at `posture`.
     pub fn mobl_in(angle: f64, posture: &ArmPosture) -> Result<Self, ElbowError> {
-        if !(0.0..=2.269).contains(&angle) {
-            return Err(ElbowError::Setting {
-                name: "elbow angle",
-                value: angle,
-                range: "[0, 2.269] rad",
-            });
-        }
-        let (mut model, _report) = mobl_elbow()?;
-        posture
-            .apply(&mut model)
-            .map_err(|name| ElbowError::Missing {
-                what: "coordinate",
-                name: name.to_string(),
-            })?;
-        Self::from_model(&model, angle)
+        check_angle(angle)?;
+        Self::from_model(&posed_mobl(posture)?, angle)
     }
 
     /// `model` (with `elbow_flexion` and a `hand` body) at elbow flexion `angle` (rad).
     pub fn from_model(model: &Model, angle: f64) -> Result<Self, ElbowError> {
-        let elbow = model
-            .coordinate_index(ELBOW_FLEXION)
-            .ok_or_else(|| ElbowError::Missing {
-                what: "coordinate",
-                name: ELBOW_FLEXION.to_string(),
-            })?;
-        let hand = model.body_index(HAND).ok_or_else(|| ElbowError::Missing {
-            what: "body",
-            name: HAND.to_string(),
-        })?;
-        let mut q: Vec<f64> = model.coordinates.iter().map(|c| c.default_value).collect();
-        q[elbow] = angle;
-        let zero = vec![0.0; q.len()];
-        let mut ws = DynamicsWorkspace::new(model)?;
-        let mut pws = PathWorkspace::new(model, &ws, None)?;
-        muscle_paths(model, &q, &zero, &mut ws, &mut pws)?;
-        let mut muscles = Vec::with_capacity(model.muscles.len());
-        for (i, m) in model.muscles.iter().enumerate() {
-            muscles.push(Actuator {
-                hill: HillMuscle::from_muscle(m)?,
-                length: pws.length[i],
-                moment_arm: pws.moment_arm[(i, elbow)],
-            });
-        }
-
-        let mut tau = vec![0.0; q.len()];
-        rnea(
-            model,
-            &q,
-            &zero,
-            &zero,
-            &BaseMotion::at_rest(model.gravity),
-            None,
-            &mut ws,
-            &mut tau,
-        )?;
-        let gravity_moment = tau[elbow];
-
+        let mut arm = ElbowArm::from_model(model.clone())?;
+        let state = arm.state(angle, 0.0, 0.0)?;
+        let hand = model.body_index(HAND).unwrap_or_default();
         // One kilogram at the hand's centre of mass under the model's gravity, and nothing else.
-        forward_kinematics_positions(model, &q, &mut ws)?;
+        let ws = &mut arm.ws;
+        forward_kinematics_positions(model, &arm.q, ws)?;
         let com = ws.x_ground_body[hand].transform_point(&model.bodies[hand].com);
         let mut f_ext = vec![SpatialForce::zero(); ws.n_bodies()];
         f_ext[hand] = SpatialForce::from_point_force(&com, &model.gravity);
         rnea(
             model,
-            &q,
-            &zero,
-            &zero,
+            &arm.q,
+            &arm.zero,
+            &arm.zero,
             &BaseMotion::at_rest(Vector3::zeros()),
             Some(&f_ext),
-            &mut ws,
-            &mut tau,
+            ws,
+            &mut arm.tau,
         )?;
         Ok(ElbowAtAngle {
             angle,
-            muscles,
-            gravity_moment,
-            moment_per_kg: tau[elbow],
+            muscles: state.muscles,
+            gravity_moment: state.required,
+            moment_per_kg: arm.tau[arm.elbow],
         })
     }
 
@@ -140,7 +360,13 @@ impl ElbowAtAngle {
     /// pull at the hand: the MVC less the arm's own gravity moment, as a rope at the hand would
     /// measure it (the paper chose the dumbbell from the rope's force, §2.1.2).
     pub fn dumbbell_mass(&self, actuators: &[Actuator], share: f64) -> Result<f64, ElbowError> {
-        let pull = Self::mvc(actuators)? - self.gravity_moment;
+        self.dumbbell_for_mvc(Self::mvc(actuators)?, share)
+    }
+
+    /// Dumbbell mass (kg) for an elbow MVC of `mvc` (N·m) at this angle, as
+    /// [`ElbowAtAngle::dumbbell_mass`].
+    pub fn dumbbell_for_mvc(&self, mvc: f64, share: f64) -> Result<f64, ElbowError> {
+        let pull = mvc - self.gravity_moment;
         if !(pull > 0.0 && self.moment_per_kg > 0.0) {
             return Err(ElbowError::Setting {
                 name: "MVC less the arm's gravity moment (N·m)",

@@ -40,6 +40,14 @@ pub enum ElbowError {
         /// The allowed range.
         range: &'static str,
     },
+    /// A data file could not be read or written, or holds something it should not.
+    #[error("elbow: {file}: {message}")]
+    Data {
+        /// The file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
     /// Something the model must contain is missing.
     #[error("elbow: the model has no {what} named `{name}`")]
     Missing {

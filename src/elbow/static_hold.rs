@@ -18,10 +18,8 @@ pub struct HoldSettings {
     pub dt: f64,
     /// Longest hold simulated if failure does not come first (s).
     pub max_time: f64,
-    /// Load-sharing criterion (the paper's eq. 2, Σ F², for 2M and 7M).
+    /// Load-sharing criterion (the paper's eq. 2, Σ F², for 2M and 7M; eq. 24 for 14M).
     pub criterion: Criterion,
-    /// Fatigue model of every muscle (the paper uses one F, R, r for all, §2.6.1).
-    pub fatigue: FatigueModel,
 }
 
 /// One step of the hold, before the fatigue update of that step.
@@ -62,7 +60,8 @@ pub fn available_moment(actuators: &[Actuator], bounds: &[ForceBounds]) -> f64 {
         .sum()
 }
 
-fn fatigue_rate(model: &FatigueModel) -> f64 {
+/// The fatigue rate F of a 3CC/3CCr model (1/s), the weight of the paper's eq. 24 (1 otherwise).
+pub fn fatigue_rate(model: &FatigueModel) -> f64 {
     match model {
         FatigueModel::ThreeCc(p) => p.fatigue_rate,
         FatigueModel::ThreeCcr(p) => p.base.fatigue_rate,
@@ -70,10 +69,11 @@ fn fatigue_rate(model: &FatigueModel) -> f64 {
     }
 }
 
-/// Holds `required` (N·m) of elbow flexion moment with `actuators` until failure or
-/// `settings.max_time`.
+/// Holds `required` (N·m) of elbow flexion moment with `actuators`, actuator i fatiguing by
+/// `fatigue[i]`, until failure or `settings.max_time`.
 pub fn static_hold(
     actuators: &[Actuator],
+    fatigue: &[FatigueModel],
     required: f64,
     settings: &HoldSettings,
 ) -> Result<HoldRun, ElbowError> {
@@ -90,7 +90,17 @@ pub fn static_hold(
     if actuators.is_empty() {
         return bad("number of actuators", 0.0, ">= 1");
     }
-    settings.fatigue.validate()?;
+    if fatigue.len() != actuators.len() {
+        return bad(
+            "number of fatigue models",
+            fatigue.len() as f64,
+            "one per actuator",
+        );
+    }
+    for m in fatigue {
+        m.validate()?;
+    }
+    let models = fatigue;
     let n = actuators.len();
     let f0: Vec<f64> = actuators
         .iter()
@@ -110,9 +120,11 @@ pub fn static_hold(
             p.moment_arms[(0, i)] = a.moment_arm;
         }
         p.tau[0] = required;
-        p.fatigue_rate.fill(fatigue_rate(&settings.fatigue));
+        for (i, m) in models.iter().enumerate() {
+            p.fatigue_rate[i] = fatigue_rate(m);
+        }
     }
-    let mut fatigue = vec![MuscleFatigue::rested(&settings.fatigue); n];
+    let mut fatigue: Vec<MuscleFatigue> = models.iter().map(MuscleFatigue::rested).collect();
     let mut bounds = vec![ForceBounds::default(); n];
     let mut samples = Vec::new();
     let mut step = 0u64;
@@ -160,8 +172,12 @@ pub fn static_hold(
             });
         }
         let last = samples.last().map(|s| &s.activation);
-        for (m, &a) in fatigue.iter_mut().zip(last.into_iter().flatten()) {
-            m.step(&settings.fatigue, a, settings.dt)?;
+        for ((m, model), &a) in fatigue
+            .iter_mut()
+            .zip(models)
+            .zip(last.into_iter().flatten())
+        {
+            m.step(model, a, settings.dt)?;
         }
         step += 1;
     }

@@ -38,14 +38,33 @@ fn lump(name: &str, members: &[&Actuator]) -> Actuator {
             minimum_activation: mean(m().map(|h| h.minimum_activation)),
         },
         length: mean(members.iter().map(|a| a.length)),
+        speed: mean(members.iter().map(|a| a.speed)),
         moment_arm: mean(members.iter().map(|a| a.moment_arm)),
     }
 }
 
-/// The 2M model from individual muscles: `[flexor, extensor]`, or only the groups present.
+/// The 2M model from individual muscles: `[flexor, extensor]`, or only the groups present;
+/// flexor or extensor is the sign of each muscle's moment arm now.
 pub fn lump_two_muscle(muscles: &[Actuator]) -> Vec<Actuator> {
-    let flexors: Vec<&Actuator> = muscles.iter().filter(|a| a.is_flexor()).collect();
-    let extensors: Vec<&Actuator> = muscles.iter().filter(|a| !a.is_flexor()).collect();
+    let flexor: Vec<bool> = muscles.iter().map(Actuator::is_flexor).collect();
+    lump_two_muscle_by(muscles, &flexor)
+}
+
+/// As [`lump_two_muscle`] with the groups given (`flexor[i]` for muscle i): over a curl the
+/// flexors' moment arms pass through zero near full extension, and the groups must not change.
+pub fn lump_two_muscle_by(muscles: &[Actuator], flexor: &[bool]) -> Vec<Actuator> {
+    let flexors: Vec<&Actuator> = muscles
+        .iter()
+        .zip(flexor)
+        .filter(|(_, f)| **f)
+        .map(|(a, _)| a)
+        .collect();
+    let extensors: Vec<&Actuator> = muscles
+        .iter()
+        .zip(flexor)
+        .filter(|(_, f)| !**f)
+        .map(|(a, _)| a)
+        .collect();
     let mut out = Vec::with_capacity(2);
     if !flexors.is_empty() {
         out.push(lump("flexor", &flexors));

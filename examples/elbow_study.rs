@@ -1,0 +1,2 @@
+//! Placeholder until the study example lands (next commit).
+fn main() {}
