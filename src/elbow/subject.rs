@@ -353,6 +353,69 @@ impl SyntheticSubject {
         w.flush().map_err(|e| io(&path, e))
     }
 
+    /// What the synthetic subject would measure in the MVCs of the training session: per pull,
+    /// (cycle, pull, the moment at each step of `dt` (s)). The subject is the joint-level 3CCr
+    /// it was generated with, TL = required moment / its isometric MVC at the angle (capped at 1)
+    /// in the curls, 1 in the pulls, 0 at rest; the pulls measure MA × fresh MVC at the MVC
+    /// angle. The models are never shown these values: they are what Tables 2–3 compare with.
+    pub fn session_mvcs(
+        &self,
+        arm: &mut ElbowArm,
+        dumbbell: f64,
+        protocol: &super::session::SessionProtocol,
+        dt: f64,
+    ) -> Result<Vec<(u32, u32, Vec<f64>)>, ElbowError> {
+        use super::session::SessionPhase;
+        let p = &self.parameters;
+        let muscles = arm.state(p.mvc_angle_deg.to_radians(), 0.0, 0.0)?.muscles;
+        let truth = ElbowModel::new(
+            ModelKind::SevenMuscle,
+            p.k1,
+            1.0,
+            arm.moment_arms_at_extension()?,
+            muscles.iter().map(|a| a.is_flexor()).collect(),
+            p.fatigue(),
+            None,
+            Criterion::SumForceSquared,
+        )?;
+        let strength = |arm: &mut ElbowArm, angle: f64| -> Result<f64, ElbowError> {
+            let m = arm.state(angle, 0.0, 0.0)?.muscles;
+            moment_from_actuator_force(&truth.actuators(&m)?, p.actuator_force)
+        };
+        let fresh = strength(arm, p.mvc_angle_deg.to_radians())?;
+        let model = FatigueModel::ThreeCcr(p.fatigue());
+        let mut m = MuscleFatigue::rested(&model);
+        let mut out = Vec::new();
+        for (phase, duration, cycle, index) in protocol.segments() {
+            let steps = (duration / dt).round() as u64;
+            arm.set_dumbbell(if phase == SessionPhase::Curl {
+                dumbbell
+            } else {
+                0.0
+            })?;
+            let mut pull = Vec::new();
+            for k in 0..steps {
+                let tl = match phase {
+                    SessionPhase::Curl => {
+                        let (q, qd, qdd) = protocol.curl_kinematics(k as f64 * dt);
+                        let required = arm.state(q, qd, qdd)?.required;
+                        (required / strength(arm, q)?).clamp(0.0, 1.0)
+                    }
+                    SessionPhase::Rest => 0.0,
+                    SessionPhase::Mvc => {
+                        pull.push(m.active() * fresh);
+                        1.0
+                    }
+                };
+                m.step(&model, tl, dt)?;
+            }
+            if phase == SessionPhase::Mvc {
+                out.push((cycle, index, pull));
+            }
+        }
+        Ok(out)
+    }
+
     /// The fresh MVC at the MVC angle as measured (N·m): the largest MVC0 moment.
     pub fn measured_mvc(&self) -> f64 {
         self.mvc0
