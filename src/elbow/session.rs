@@ -136,7 +136,7 @@ impl SessionProtocol {
                 "> 0 and rests >= 0",
             );
         }
-        if !(self.mvc_pull > 0.0) {
+        if self.mvc_pull.is_nan() || self.mvc_pull <= 0.0 {
             return bad("mvc_pull (s)", self.mvc_pull, "(0, inf)");
         }
         if !(0.0..self.high_deg).contains(&self.low_deg) || self.high_deg > 130.0 {
@@ -319,7 +319,7 @@ pub fn training_session(
                     }
                 }
             }
-            if step % record_every == 0 {
+            if step.is_multiple_of(record_every) {
                 run.samples.push(SessionSample {
                     time,
                     phase,
