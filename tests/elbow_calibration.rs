@@ -85,6 +85,7 @@ fn k1_k2_and_fatigue_parameters_recover_the_subjects() {
         if m.kind == ModelKind::SevenMuscle {
             // The subject's k1 reproduces the paper's Table 1 spread: F(15°)/F(60°) = 1.591.
             let ratio = before[0] / before[before.len() - 1];
+            println!("uncalibrated 7M: F(15°)/F(60°) = {ratio:.4}");
             assert!((ratio - 1.591).abs() < 0.01, "{ratio}");
             assert!(
                 (ma - p.actuator_force).abs() < 1e-6 * p.actuator_force,
