@@ -4,7 +4,7 @@
 //! The calibrated study of all three models is `examples/elbow_study.rs`.
 //!
 //! `cargo run --release --example elbow_static_hold [OUT_DIR]` writes
-//! `OUT_DIR/static_hold_2M.csv` and `static_hold_7M.csv` (default `target/elbow`) and prints
+//! `OUT_DIR/static_hold_2M.csv` and `static_hold_7M.csv` (default `out/elbow-uncalibrated`) and prints
 //! the failure times.
 
 use std::fs::File;
@@ -52,7 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out_dir = PathBuf::from(
         std::env::args()
             .nth(1)
-            .unwrap_or_else(|| "target/elbow".to_string()),
+            .unwrap_or_else(|| "out/elbow-uncalibrated".to_string()),
     );
     std::fs::create_dir_all(&out_dir)?;
     let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians())?;
