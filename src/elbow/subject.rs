@@ -146,7 +146,13 @@ impl SubjectParameters {
             k1: num("k1")?,
             actuator_force: num("actuator_force")?,
             position_angles_deg: angles,
-            trials_per_position: num("trials_per_position")? as u32,
+            trials_per_position: {
+                let t = num("trials_per_position")?;
+                if t.fract() != 0.0 || !(1.0..=100.0).contains(&t) {
+                    return Err(setting("trials_per_position", t, "an integer in [1, 100]"));
+                }
+                t as u32
+            },
             fatigue_rate: num("fatigue_rate")?,
             recovery_rate: num("recovery_rate")?,
             rest_multiplier: num("rest_multiplier")?,
@@ -183,6 +189,13 @@ impl SubjectParameters {
                 "mvc02_stop_fraction",
                 self.mvc02_stop_fraction,
                 "(0, 1)",
+            ));
+        }
+        if self.trials_per_position < 1 {
+            return Err(setting(
+                "trials_per_position",
+                self.trials_per_position as f64,
+                ">= 1",
             ));
         }
         if self.position_angles_deg.len() < 2 {
