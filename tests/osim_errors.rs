@@ -183,13 +183,13 @@ fn an_unknown_element_is_an_error_naming_it_its_owner_and_line() {
 
 #[test]
 fn unknown_forces_joints_and_constraints_are_errors_unless_switched_off() {
-    let limit = "<CoordinateLimitForce name=\"lim\"><appliesForce>{}</appliesForce>\
-                 <coordinate>theta</coordinate></CoordinateLimitForce>";
+    let limit = "<PointActuator name=\"lim\"><appliesForce>{}</appliesForce>\
+                 <body>b</body></PointActuator>";
     let on = doc(&[("@FORCES@", &limit.replace("{}", "true"))]);
     let e = read_osim_str(&on, "f.osim").unwrap_err();
     assert!(matches!(e, OsimError::Unsupported { .. }), "{e}");
-    assert_eq!(site_of(&e).element, "CoordinateLimitForce");
-    assert_eq!(site_of(&e).line, line_of(&on, "<CoordinateLimitForce"));
+    assert_eq!(site_of(&e).element, "PointActuator");
+    assert_eq!(site_of(&e).line, line_of(&on, "<PointActuator"));
     // Switched off, it applies no force: skipped and listed.
     let off = doc(&[("@FORCES@", &limit.replace("{}", "false"))]);
     let (_, report) = read_osim_str_with(&off, "f.osim", &ReadOptions::default()).unwrap();
@@ -197,7 +197,26 @@ fn unknown_forces_joints_and_constraints_are_errors_unless_switched_off() {
         report
             .skipped
             .iter()
-            .any(|s| s.element == "CoordinateLimitForce" && s.name == "lim")
+            .any(|s| s.element == "PointActuator" && s.name == "lim")
+    );
+    // A CoordinateLimitForce is read (not applied); its coordinate must exist.
+    let clf = "<CoordinateLimitForce name=\"lim\"><coordinate>@C@</coordinate>\
+               </CoordinateLimitForce>";
+    let m = read_osim_str(
+        &doc(&[("@FORCES@", &clf.replace("@C@", "theta"))]),
+        "f.osim",
+    )
+    .unwrap();
+    assert_eq!(m.unapplied_forces.len(), 1);
+    assert!(m.require_applied_forces().is_err());
+    let e = read_osim_str(
+        &doc(&[("@FORCES@", &clf.replace("@C@", "nothing"))]),
+        "f.osim",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, OsimError::UnresolvedSocket { path, .. } if path == "nothing"),
+        "{e}"
     );
     let ball = doc(&[("@JOINTS@", "<BallJoint name=\"ball\"/>")]);
     let e = read_osim_str(&ball, "j.osim").unwrap_err();
@@ -628,9 +647,12 @@ fn wrap_objects_and_path_wraps_are_read_and_unsupported_ones_named() {
     assert_eq!(site_of(&e).element, "PathWrap");
     let e = read_osim_str(&text.replace("midpoint", "axial"), "w.osim").unwrap_err();
     assert_eq!(site_of(&e).element, "method");
-    let torus = doc(&[("@BODY@", &cylinder.replace("WrapCylinder", "WrapTorus"))]);
+    let torus = doc(&[(
+        "@BODY@",
+        &cylinder.replace("WrapCylinder", "WrapDoubleCylinderObst"),
+    )]);
     let e = read_osim_str(&torus, "w.osim").unwrap_err();
-    assert_eq!(site_of(&e).element, "WrapTorus");
+    assert_eq!(site_of(&e).element, "WrapDoubleCylinderObst");
     assert_eq!(site_of(&e).name, "cyl");
     assert!(e.to_string().contains("ignore_wrapping"), "{e}");
     // Ignored: surfaces and path wraps left out and listed.

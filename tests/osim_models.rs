@@ -1,14 +1,17 @@
 //! The OpenSim reader on the two elbow models in `data/`: arm26 (CC BY 3.0; the
 //! OpenSim team after Holzbaur et al. 2005) and MoBL-ARMS 41 (Saul et al. 2015, McFarland et
 //! al. 2019; BSD-3-Clause, non-commercial), checked against their CSV tables. Both have
-//! wrapping surfaces: arm26's cylinders and ellipsoids are read; MoBL-ARMS also has `WrapTorus`
-//! surfaces, `Ligament`s and `CoordinateLimitForce`s, which this reader does not support.
+//! wrapping surfaces: arm26's cylinders and ellipsoids are read; MoBL-ARMS's whole file is read
+//! too, with its `WrapTorus` surfaces, and its `Ligament`s and `CoordinateLimitForce`s, which are
+//! carried but not applied (refused where a model is put to use).
 
 use std::collections::HashMap;
 
-use aviator_neck::model::osim::{OsimError, ReadOptions, read_osim_file, read_osim_str_with};
+use aviator_neck::model::osim::{ReadOptions, read_osim_file, read_osim_str_with};
 use aviator_neck::model::packaged::PackagedModel;
-use aviator_neck::model::{Function, JointKind, Model, MuscleKind, PathPointKind, WrapShape};
+use aviator_neck::model::{
+    Function, JointKind, Model, MuscleKind, PathPointKind, UnappliedForceKind, WrapShape,
+};
 use nalgebra::Vector3;
 
 fn table(folder: PackagedModel, name: &str) -> Vec<HashMap<String, String>> {
@@ -203,6 +206,7 @@ fn arm26_reads_with_its_wrap_objects_as_its_table_lists_them() {
             WrapShape::Cylinder { .. } => "WrapCylinder",
             WrapShape::Sphere { .. } => "WrapSphere",
             WrapShape::Ellipsoid { .. } => "WrapEllipsoid",
+            WrapShape::Torus { .. } => "WrapTorus",
         };
         assert_eq!(kind, w["type"]);
     }
@@ -218,18 +222,90 @@ fn arm26_reads_with_its_wrap_objects_as_its_table_lists_them() {
 }
 
 #[test]
-fn mobl_arms_reads_its_cylinders_spheres_and_ellipsoids_and_names_the_first_torus() {
+fn mobl_arms_reads_whole_with_its_tori_ligaments_and_limit_forces() {
     let path = PackagedModel::MoblArms41.osim();
-    let text = std::fs::read_to_string(&path).unwrap();
-    let e = read_osim_str_with(&text, "MOBL_ARMS_41.osim", &ReadOptions::default()).unwrap_err();
-    let OsimError::Unsupported { site, .. } = &e else {
-        panic!("{e}")
-    };
+    let m = read_osim_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.muscles.len(), 50);
+    let count =
+        |f: fn(&WrapShape) -> bool| m.wrapping.surfaces.iter().filter(|s| f(&s.shape)).count();
+    // 49 cylinders, 4 spheres, 23 ellipsoids, 11 tori (grep of the file).
+    assert_eq!(m.wrapping.surfaces.len(), 87);
+    assert_eq!(count(|s| matches!(s, WrapShape::Cylinder { .. })), 49);
+    assert_eq!(count(|s| matches!(s, WrapShape::Sphere { .. })), 4);
+    assert_eq!(count(|s| matches!(s, WrapShape::Ellipsoid { .. })), 23);
+    assert_eq!(count(|s| matches!(s, WrapShape::Torus { .. })), 11);
+    let delt3 = &m.wrapping.surfaces[m
+        .wrapping
+        .surfaces
+        .iter()
+        .position(|s| s.name == "Delt3")
+        .unwrap()];
     assert_eq!(
-        (site.element.as_str(), site.name.as_str()),
-        ("WrapTorus", "Delt3")
+        delt3.shape,
+        WrapShape::Torus {
+            inner: 0.040000000000000001,
+            outer: 0.059999999999999998
+        }
     );
-    assert_eq!(site.line, line_of(&text, "<WrapTorus name=\"Delt3\">"));
+    let class = |c: &str| {
+        m.unapplied_forces
+            .iter()
+            .filter(|f| f.kind.class() == c)
+            .count()
+    };
+    assert_eq!((class("Ligament"), class("CoordinateLimitForce")), (4, 14));
+    let elbow = m.coordinate_index("elbow_flexion").unwrap();
+    let limit = m
+        .unapplied_forces
+        .iter()
+        .find(|f| f.name == "elbow_flexion_ligaments")
+        .unwrap();
+    assert_eq!(
+        limit.kind,
+        UnappliedForceKind::CoordinateLimit {
+            coordinate: elbow,
+            upper_stiffness: 0.30370000000000003,
+            upper_limit: 85.0,
+            lower_stiffness: 100.0,
+            lower_limit: 14.0,
+            damping: 0.0,
+            transition: 139.5813,
+        }
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let coracohum = m
+        .unapplied_forces
+        .iter()
+        .find(|f| f.name == "coracohum")
+        .unwrap();
+    assert_eq!(
+        coracohum.line,
+        line_of(&text, "<Ligament name=\"coracohum\">")
+    );
+    let UnappliedForceKind::Ligament {
+        path,
+        path_wraps,
+        resting_length,
+        pcsa_force,
+        force_length_curve,
+    } = &coracohum.kind
+    else {
+        panic!("{coracohum:?}")
+    };
+    assert_eq!(path.len(), 2);
+    assert_eq!(path_wraps.len(), 1);
+    assert_eq!(m.wrapping.surfaces[path_wraps[0].surface].name, "LIGhh_s");
+    assert_eq!(
+        (*resting_length, *pcsa_force),
+        (0.050099999999999999, 1120.8699999999999)
+    );
+    assert!((force_length_curve.value(1.1) - 0.07).abs() < 1e-12);
+    // Put to use, the model is refused, its unapplied forces named.
+    let e = m.require_applied_forces().unwrap_err().to_string();
+    assert!(
+        e.contains("4 Ligament") && e.contains("14 CoordinateLimitForce") && e.contains("line"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -290,24 +366,6 @@ fn without(text: &str, tag: &str) -> String {
     }
     out.push_str(rest);
     out
-}
-
-#[test]
-fn mobl_arms_without_wrapping_names_its_first_ligament() {
-    let path = PackagedModel::MoblArms41.osim();
-    let text = std::fs::read_to_string(&path).unwrap();
-    let options = ReadOptions {
-        ignore_wrapping: true,
-        ..Default::default()
-    };
-    let e = read_osim_str_with(&text, "MOBL_ARMS_41.osim", &options).unwrap_err();
-    let OsimError::Unsupported { site, .. } = &e else {
-        panic!("{e}")
-    };
-    // The first force the reader does not support: a Ligament.
-    assert_eq!(site.element, "Ligament");
-    assert_eq!(site.name, "s_glenohum");
-    assert_eq!(site.line, line_of(&text, "<Ligament name=\"s_glenohum\">"));
 }
 
 #[test]

@@ -14,7 +14,12 @@ fn seven_muscle_elbow_lengths_and_moment_arms_over_flexion() {
     assert_eq!(names.len(), 7);
     assert!(ELBOW_MUSCLES.iter().all(|m| names.contains(m)), "{names:?}");
     assert!(report.skipped.iter().any(|s| s.element == "Ligament"));
-    assert!(report.skipped.iter().any(|s| s.element == "WrapTorus"));
+    assert!(
+        report
+            .skipped
+            .iter()
+            .any(|s| s.element == "CoordinateLimitForce")
+    );
     let elbow = model.coordinate_index(ELBOW_FLEXION).unwrap();
     for (i, c) in model.coordinates.iter().enumerate() {
         assert_eq!(c.locked, i != elbow, "{}", c.name);
@@ -80,8 +85,9 @@ fn seven_muscle_elbow_lengths_and_moment_arms_over_flexion() {
 }
 
 #[test]
-fn a_selected_muscle_over_an_unsupported_surface_or_a_missing_one_is_an_error() {
-    use aviator_neck::model::osim::{OsimError, ReadOptions, read_osim_file_with};
+fn a_selected_muscle_over_a_torus_reads_and_a_missing_one_is_an_error() {
+    use aviator_neck::model::WrapShape;
+    use aviator_neck::model::osim::{ReadOptions, read_osim_file_with};
     use aviator_neck::model::packaged::PackagedModel;
     let path = PackagedModel::MoblArms41.osim();
     let read = |forces: &[&str]| {
@@ -91,15 +97,13 @@ fn a_selected_muscle_over_an_unsupported_surface_or_a_missing_one_is_an_error() 
         };
         read_osim_file_with(&path, &options).map(|(m, _)| m)
     };
-    // DELT3 wraps over the torus Delt3.
-    let e = read(&["DELT3"]).unwrap_err();
-    let OsimError::Unsupported { site, .. } = &e else {
-        panic!("{e}")
-    };
-    assert_eq!(
-        (site.element.as_str(), site.name.as_str()),
-        ("WrapTorus", "Delt3")
-    );
+    // DELT3 wraps over the torus Delt3 first.
+    let m = read(&["DELT3"]).unwrap_or_else(|e| panic!("{e}"));
+    let first = m.wrapping.of_muscle(0).next().unwrap();
+    assert!(matches!(
+        m.wrapping.surfaces[first.surface].shape,
+        WrapShape::Torus { .. }
+    ));
     let e = read(&["BRA", "NOSUCH"]).unwrap_err();
     assert!(e.to_string().contains("NOSUCH"), "{e}");
     assert_eq!(read(&["BRA"]).unwrap().muscles.len(), 1);

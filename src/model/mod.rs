@@ -40,6 +40,10 @@ pub struct Model {
     pub bushings: Vec<Bushing>,
     /// Wrapping surfaces and the muscle paths that wrap over them (empty for the neck).
     pub wrapping: Wrapping,
+    /// Forces of the file that the step does not apply yet (MoBL-ARMS 41's `Ligament`s and
+    /// `CoordinateLimitForce`s), read and checked but refused where a model is put to use
+    /// ([`Model::require_applied_forces`]); empty for the neck.
+    pub unapplied_forces: Vec<UnappliedForce>,
     /// Gravity in the ground frame (m/s²) (as in the file; the simulator replaces it by the
     /// aircraft's specific force).
     pub gravity: Vector3<f64>,
@@ -248,7 +252,8 @@ impl Wrapping {
     }
 }
 
-/// A wrap object fixed to a body (OpenSim `WrapCylinder`, `WrapSphere`, `WrapEllipsoid`).
+/// A wrap object fixed to a body (OpenSim `WrapCylinder`, `WrapSphere`, `WrapEllipsoid`,
+/// `WrapTorus`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct WrapSurface {
     /// Wrap object name.
@@ -285,6 +290,14 @@ pub enum WrapShape {
     Ellipsoid {
         /// Semi-axes (m).
         radii: Vector3<f64>,
+    },
+    /// Torus about the frame's z axis, centred on the origin: the circle of radius `outer` (m)
+    /// in the xy plane swept by a tube of radius `inner` (m) (OpenSim `WrapTorus`).
+    Torus {
+        /// Tube radius (m).
+        inner: f64,
+        /// Radius of the tube's centre circle (m).
+        outer: f64,
     },
 }
 
@@ -350,7 +363,112 @@ pub struct Bushing {
     pub translational_damping: Vector3<f64>,
 }
 
+/// A force of the file that the step does not apply yet, as read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnappliedForce {
+    /// Force name.
+    pub name: String,
+    /// 1-based line of its element in the file.
+    pub line: u32,
+    /// What it is.
+    pub kind: UnappliedForceKind,
+}
+
+/// The forces the reader reads but the step does not apply.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UnappliedForceKind {
+    /// OpenSim `CoordinateLimitForce`: a generalized force on one coordinate, stiff beyond its
+    /// limits and damped, blended in over `transition`.
+    CoordinateLimit {
+        /// The coordinate.
+        coordinate: CoordinateIndex,
+        /// Stiffness above the upper limit, as OpenSim reads it: per degree for a rotational
+        /// coordinate (N·m/°), per metre for a translational one (N/m).
+        upper_stiffness: f64,
+        /// Upper limit (° for a rotational coordinate, m for a translational one).
+        upper_limit: f64,
+        /// Stiffness below the lower limit (N·m/° or N/m).
+        lower_stiffness: f64,
+        /// Lower limit (° or m).
+        lower_limit: f64,
+        /// Damping (N·m·s/° or N·s/m).
+        damping: f64,
+        /// Width over which the stiffness is blended in beyond a limit (° or m).
+        transition: f64,
+    },
+    /// OpenSim `Ligament`: a tension along a path, `pcsa_force · f(l / resting_length)`.
+    Ligament {
+        /// Path points, origin to insertion.
+        path: Vec<PathPoint>,
+        /// Its path wraps, in `PathWrapSet` order (`muscle` is the index of this force in
+        /// [`Model::unapplied_forces`]).
+        path_wraps: Vec<PathWrap>,
+        /// Resting length (m).
+        resting_length: f64,
+        /// Force scale (N).
+        pcsa_force: f64,
+        /// Normalized force against normalized length (1).
+        force_length_curve: Function,
+    },
+}
+
+impl UnappliedForceKind {
+    /// The OpenSim class name.
+    pub fn class(&self) -> &'static str {
+        match self {
+            UnappliedForceKind::CoordinateLimit { .. } => "CoordinateLimitForce",
+            UnappliedForceKind::Ligament { .. } => "Ligament",
+        }
+    }
+}
+
+/// A model put to use with forces the step would not apply.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "model '{model}': the step does not apply {} (first: {}), read from its file; select the \
+     forces to use (osim::ReadOptions::only_forces) or remove these",
+    summary.join(", "),
+    first
+)]
+pub struct UnappliedForcesError {
+    /// Model name.
+    pub model: String,
+    /// "N Ligament", "M CoordinateLimitForce".
+    pub summary: Vec<String>,
+    /// The first such force: its class, name and line.
+    pub first: String,
+}
+
 impl Model {
+    /// Refuses a model that carries forces the step does not apply
+    /// ([`Model::unapplied_forces`]), naming them; every consumer that steps a model calls it.
+    pub fn require_applied_forces(&self) -> Result<(), UnappliedForcesError> {
+        let Some(first) = self.unapplied_forces.first() else {
+            return Ok(());
+        };
+        let mut summary: Vec<String> = Vec::new();
+        for class in ["Ligament", "CoordinateLimitForce"] {
+            let n = self
+                .unapplied_forces
+                .iter()
+                .filter(|f| f.kind.class() == class)
+                .count();
+            if n > 0 {
+                summary.push(format!("{n} {class}"));
+            }
+        }
+        Err(UnappliedForcesError {
+            model: self.name.clone(),
+            summary,
+            first: format!(
+                "{} \"{}\" at line {}",
+                first.kind.class(),
+                first.name,
+                first.line
+            ),
+        })
+    }
+
     /// Index of the body with this name.
     pub fn body_index(&self, name: &str) -> Option<BodyIndex> {
         self.bodies.iter().position(|b| b.name == name)

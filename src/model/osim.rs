@@ -63,7 +63,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 use thiserror::Error;
 
-use super::Model;
+use super::{Model, UnappliedForceKind};
 use xml::{El, Source, is_display_only};
 
 /// Where in a file an element is, for messages.
@@ -455,21 +455,31 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         muscles,
         bushings,
         path_wraps,
+        mut unapplied,
+        unapplied_wraps,
     } = match s.forces {
         Some(f) => forces::read_forces(f, &frames, &tree, ctx)?,
         None => forces::ForceSet {
             muscles: Vec::new(),
             bushings: Vec::new(),
             path_wraps: Vec::new(),
+            unapplied: Vec::new(),
+            unapplied_wraps: Vec::new(),
         },
     };
-    let wrapping = wrap::resolve(
+    let (wrapping, ligament_wraps) = wrap::resolve(
         std::mem::take(&mut ctx.surfaces),
         path_wraps,
+        unapplied_wraps,
         &tree,
         model_el,
         &mut ctx.unsupported_surfaces,
     )?;
+    for w in ligament_wraps {
+        if let UnappliedForceKind::Ligament { path_wraps, .. } = &mut unapplied[w.muscle].kind {
+            path_wraps.push(w);
+        }
+    }
     Ok(Model {
         name: model_el.name().to_string(),
         bodies: tree.bodies,
@@ -479,6 +489,7 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         muscles,
         bushings,
         wrapping,
+        unapplied_forces: unapplied,
         gravity: s.gravity.unwrap_or(Vector3::new(0.0, -9.80665, 0.0)),
     })
 }

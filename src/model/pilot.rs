@@ -315,6 +315,8 @@ pub fn coordinate_targets(model: &Model, target: &PostureTarget) -> Result<Vec<f
 
 /// The HYOID neck as a seated pilot with a helmet (see the module documentation).
 pub fn assemble_pilot(neck: &Model, params: &PilotSettings) -> Result<Model, PilotError> {
+    neck.require_applied_forces()
+        .map_err(|e| PilotError::Model(e.to_string()))?;
     check_range("seat_back_angle", params.seat_back_angle, -0.2, 1.2, "rad")?;
     let helmet = &params.helmet;
     check_range("helmet.mass", helmet.mass, 0.0, 5.0, "kg")?;

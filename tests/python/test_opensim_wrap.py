@@ -34,6 +34,9 @@ from neck_tools import ROOT
 TOL_LENGTH = 1e-6  # m
 TOL_MOMENT_ARM = 1e-6  # m
 H = 1e-6  # rad, as WRAP_DIFFERENCE_STEP
+# A one-sided difference of OpenSim's length above this (m per rad; no arm muscle's moment arm
+# comes near) marks a jump of the length within the difference's stencil.
+JUMP = 1.0
 ARM26 = ROOT / "data" / "arm26" / "arm26.osim"
 MOBL = ROOT / "data" / "mobl-arms-41" / "MOBL_ARMS_41.osim"
 ELBOW_MUSCLES = ["TRIlong", "TRImed", "TRIlat", "BIClong", "BICshort", "BRD", "BRA"]
@@ -83,12 +86,14 @@ def compare(osim: pathlib.Path, varied, muscles, tmp: pathlib.Path, n_random=40,
         return any(opensim.PathWrapPoint.safeDownCast(current.get(i)) is not None for i in range(current.getSize()))
 
     worst = {"length": 0.0, "moment_arm": 0.0}
+    jumps = 0
     seen = {mu: set() for mu in muscles}
     for p, report in zip(poses, ours):
         rows = {r["name"]: r for r in report}
         for mu in muscles:
             row = rows[mu]
-            d = abs(length(mu, p) - row["length"])
+            l0 = length(mu, p)
+            d = abs(l0 - row["length"])
             seen[mu].add(wraps(mu))
             worst["length"] = max(worst["length"], d)
             assert d < TOL_LENGTH, f"{osim.name} {mu} at {p}: length differs by {d:.3e} m"
@@ -97,12 +102,26 @@ def compare(osim: pathlib.Path, varied, muscles, tmp: pathlib.Path, n_random=40,
                 plus, minus = list(p), list(p)
                 plus[i] += H
                 minus[i] -= H
-                fd = -(length(mu, plus) - length(mu, minus)) / (2 * H)
+                lp, lm = length(mu, plus), length(mu, minus)
+                fd = -(lp - lm) / (2 * H)
+                # OpenSim's wrapped length jumps where a heuristic switches (the multi-wrap
+                # iteration count, the wrap order); across a jump the difference is no moment arm
+                # and the two sides' lengths, equal to ~1e-11 m, give differences that are not.
+                if max(abs(lp - l0), abs(l0 - lm)) > JUMP * H:
+                    jumps += 1
+                    continue
                 d = abs(fd - row["moment_arm"][n])
                 worst["moment_arm"] = max(worst["moment_arm"], d)
                 assert d < TOL_MOMENT_ARM, f"{osim.name} {mu} about {n} at {p}: {row['moment_arm'][n]} vs {fd}"
     switching = sorted(mu for mu, states in seen.items() if len(states) == 2)
-    print(f"{osim.name}: worst differences over {len(poses)} poses: {worst}; wrap on and off: {switching}", file=sys.stderr)
+    checked = len(poses) * len(muscles) * len(varied)
+    print(
+        f"{osim.name}: worst differences over {len(poses)} poses: {worst}; wrap on and off: {switching}; "
+        f"moment arms skipped at a jump of OpenSim's length: {jumps} of {checked}",
+        file=sys.stderr,
+    )
+    # Jumps are rare: a test that skipped most moment arms would test nothing.
+    assert jumps <= checked // 100, f"{jumps} of {checked} moment arms straddle a jump"
     return worst, switching
 
 
@@ -118,29 +137,41 @@ def test_arm26_paths_match_opensim(tmp_path):
     assert {"TRIlong", "TRIlat", "TRImed"} <= set(switching), switching
 
 
-def mobl_elbow_file(tmp: pathlib.Path) -> pathlib.Path:
-    """MoBL-ARMS 41 with only the seven elbow muscles, without its ligaments, coordinate limit
-    forces and torus wrap objects (which only other muscles wrap over): both sides read this file."""
-    tree = ET.parse(MOBL)
-    root = tree.getroot()
-    for parent in root.iter():
-        for child in list(parent):
-            tag = child.tag
-            drop = tag in ("Ligament", "CoordinateLimitForce", "WrapTorus")
-            drop = drop or (tag.endswith("Muscle") and child.get("name") not in ELBOW_MUSCLES)
-            if drop:
-                parent.remove(child)
-    out = tmp / "MOBL_ARMS_41_elbow.osim"
-    tree.write(out)
-    return out
-
-
 def test_mobl_elbow_paths_match_opensim(tmp_path):
+    """The seven elbow muscles on the whole MoBL-ARMS 41 file (both sides read it unchanged)."""
     _, switching = compare(
-        mobl_elbow_file(tmp_path),
+        MOBL,
         ["elbow_flexion", "pro_sup", "shoulder_elv", "elv_angle", "shoulder_rot"],
         ELBOW_MUSCLES,
         tmp_path,
         grid=("elbow_flexion", 130),
     )
     assert len(switching) >= 3, switching
+
+
+def torus_muscles():
+    """The muscles of MoBL-ARMS 41 whose paths wrap over a WrapTorus (with their other wraps)."""
+    root = ET.parse(MOBL).getroot()
+    tori = {w.get("name") for w in root.iter("WrapTorus")}
+    forces = root.find("Model/ForceSet/objects")
+    return [
+        f.get("name")
+        for f in forces
+        if f.tag.endswith("Muscle") and any(w.findtext("wrap_object") in tori for w in f.iter("PathWrap"))
+    ]
+
+
+def test_mobl_torus_paths_match_opensim(tmp_path):
+    """Every muscle that wraps over one of MoBL-ARMS 41's eleven tori (shoulder, forearm and
+    finger extensors), over the shoulder, elbow, forearm and wrist, the wrist swept finely."""
+    muscles = torus_muscles()
+    assert len(muscles) == 11, muscles
+    _, switching = compare(
+        MOBL,
+        ["shoulder_elv", "elv_angle", "shoulder_rot", "elbow_flexion", "pro_sup", "deviation", "flexion"],
+        muscles,
+        tmp_path,
+        n_random=60,
+        grid=("flexion", 120),
+    )
+    assert len(switching) >= 2, switching

@@ -1,4 +1,7 @@
-//! The `<ForceSet>`: muscles with their `GeometryPath`s, and `BushingForce`s.
+//! The `<ForceSet>`: muscles with their `GeometryPath`s, and `BushingForce`s; `Ligament`s and
+//! `CoordinateLimitForce`s are read (checked, sockets resolved, OpenSim's defaults for absent
+//! properties) into [`Model::unapplied_forces`](crate::model::Model::unapplied_forces), which the
+//! step does not apply.
 
 use nalgebra::{Point3, Vector3};
 
@@ -8,7 +11,10 @@ use super::joints::Tree;
 use super::wrap::{RawPathWrap, read_path_wrap};
 use super::xml::El;
 use super::{Ctx, OsimError, reason, skip_groups};
-use crate::model::{Bushing, Function, Muscle, MuscleKind, PathPoint, PathPointKind};
+use crate::model::{
+    Bushing, Function, Muscle, MuscleKind, PathPoint, PathPointKind, UnappliedForce,
+    UnappliedForceKind,
+};
 
 /// What a `<ForceSet>` gives the model.
 pub(super) struct ForceSet {
@@ -16,6 +22,10 @@ pub(super) struct ForceSet {
     pub bushings: Vec<Bushing>,
     /// The muscles' path wraps, muscle by muscle in `PathWrapSet` order.
     pub path_wraps: Vec<RawPathWrap>,
+    /// Ligaments and coordinate limit forces, in file order.
+    pub unapplied: Vec<UnappliedForce>,
+    /// The ligaments' path wraps (`muscle` is the index in `unapplied`).
+    pub unapplied_wraps: Vec<RawPathWrap>,
 }
 
 /// Muscles, bushings and the muscles' path wraps of a `<ForceSet>`, in file order.
@@ -27,6 +37,7 @@ pub(super) fn read_forces(
 ) -> Result<ForceSet, OsimError> {
     let (mut muscles, mut bushings): (Vec<Muscle>, Vec<Bushing>) = (Vec::new(), Vec::new());
     let mut wraps = Vec::new();
+    let (mut unapplied, mut unapplied_wraps) = (Vec::new(), Vec::new());
     for c in set.children() {
         match c.tag() {
             "objects" => {
@@ -53,11 +64,35 @@ pub(super) fn read_forces(
                             bushings.push(b);
                             continue;
                         }
+                        "CoordinateLimitForce" | "Ligament" => {
+                            if f.name().is_empty() {
+                                return Err(f.invalid("a force needs a name"));
+                            }
+                            if unapplied
+                                .iter()
+                                .any(|o: &UnappliedForce| o.name == f.name())
+                            {
+                                return Err(f.invalid("a second force with this name"));
+                            }
+                            let kind = if f.tag() == "Ligament" {
+                                let index = unapplied.len();
+                                read_ligament(f, frames, tree, ctx, index, &mut unapplied_wraps)?
+                            } else {
+                                read_coordinate_limit(f, tree, ctx)?
+                            };
+                            unapplied.push(UnappliedForce {
+                                name: f.name().to_string(),
+                                line: f.line(),
+                                kind,
+                            });
+                            continue;
+                        }
                         _ => {
                             return Err(f.unsupported(
                                 "this force type is not supported (Millard2012EquilibriumMuscle, \
                                  Thelen2003Muscle, DeGrooteFregly2016Muscle and BushingForce \
-                                 are; forces with appliesForce false are skipped)",
+                                 are; Ligament and CoordinateLimitForce are read but not \
+                                 applied; forces with appliesForce false are skipped)",
                             ));
                         }
                     };
@@ -74,7 +109,9 @@ pub(super) fn read_forces(
     }
     if let Some(selected) = &ctx.options.only_forces
         && let Some(missing) = selected.iter().find(|n| {
-            !muscles.iter().any(|m| &m.name == *n) && !bushings.iter().any(|b| &b.name == *n)
+            !muscles.iter().any(|m| &m.name == *n)
+                && !bushings.iter().any(|b| &b.name == *n)
+                && !unapplied.iter().any(|u| &u.name == *n)
         })
     {
         return Err(set.invalid(format!(
@@ -85,6 +122,124 @@ pub(super) fn read_forces(
         muscles,
         bushings,
         path_wraps: wraps,
+        unapplied,
+        unapplied_wraps,
+    })
+}
+
+/// A `CoordinateLimitForce`, with OpenSim's defaults for absent properties.
+fn read_coordinate_limit(
+    el: El,
+    tree: &Tree,
+    ctx: &mut Ctx,
+) -> Result<UnappliedForceKind, OsimError> {
+    let mut coordinate = None;
+    // upper stiffness, upper limit, lower stiffness, lower limit, damping, transition
+    let mut v = [1.0, 0.0, 1.0, 0.0, 0.001, 0.1];
+    for c in el.children() {
+        let slot = match c.tag() {
+            "appliesForce" | "isDisabled" => continue,
+            "coordinate" => {
+                coordinate = Some(tree.resolve_coordinate(c, el)?);
+                continue;
+            }
+            "compute_dissipation_energy" => {
+                c.bool()?;
+                ctx.skip(c, reason::UNUSED_FLAG);
+                continue;
+            }
+            "upper_stiffness" => 0,
+            "upper_limit" => 1,
+            "lower_stiffness" => 2,
+            "lower_limit" => 3,
+            "damping" => 4,
+            "transition" => 5,
+            _ => {
+                ctx.display_or_unsupported(c, "<CoordinateLimitForce>")?;
+                continue;
+            }
+        };
+        let x = c.f64()?;
+        let ok = match slot {
+            1 | 3 => x.is_finite(),
+            5 => x > 0.0 && x.is_finite(),
+            _ => x >= 0.0 && x.is_finite(),
+        };
+        if !ok {
+            return Err(c.invalid(if slot == 5 {
+                "must be positive"
+            } else if slot == 1 || slot == 3 {
+                "must be finite"
+            } else {
+                "must not be negative"
+            }));
+        }
+        v[slot] = x;
+    }
+    let coordinate = coordinate.ok_or_else(|| OsimError::Missing {
+        site: el.site(),
+        missing: "coordinate".into(),
+    })?;
+    if v[3] > v[1] {
+        return Err(el.invalid(format!("lower_limit {} exceeds upper_limit {}", v[3], v[1])));
+    }
+    Ok(UnappliedForceKind::CoordinateLimit {
+        coordinate,
+        upper_stiffness: v[0],
+        upper_limit: v[1],
+        lower_stiffness: v[2],
+        lower_limit: v[3],
+        damping: v[4],
+        transition: v[5],
+    })
+}
+
+/// A `Ligament`: its path (points and wraps, as a muscle's), resting length, PCSA force and
+/// force–length curve.
+fn read_ligament(
+    el: El,
+    frames: &Frames,
+    tree: &Tree,
+    ctx: &mut Ctx,
+    index: usize,
+    wraps: &mut Vec<RawPathWrap>,
+) -> Result<UnappliedForceKind, OsimError> {
+    let (mut path, mut resting_length, mut pcsa_force, mut curve) = (None, None, 0.0, None);
+    for c in el.children() {
+        match c.tag() {
+            "appliesForce" | "isDisabled" => {}
+            "GeometryPath" => path = Some(read_path(c, frames, tree, ctx, index, wraps)?),
+            "resting_length" => {
+                let v = c.f64()?;
+                if !(v > 0.0 && v.is_finite()) {
+                    return Err(c.invalid("must be positive"));
+                }
+                resting_length = Some(v);
+            }
+            "pcsa_force" => {
+                let v = c.f64()?;
+                if !(v >= 0.0 && v.is_finite()) {
+                    return Err(c.invalid("must not be negative"));
+                }
+                pcsa_force = v;
+            }
+            "force_length_curve" => curve = Some(read_wrapped(c)?),
+            tag if super::functions::is_function_tag(tag) && c.name() == "force_length_curve" => {
+                curve = Some(super::functions::read_function(c)?);
+            }
+            _ => ctx.display_or_unsupported(c, "<Ligament>")?,
+        }
+    }
+    let missing = |what: &str| OsimError::Missing {
+        site: el.site(),
+        missing: what.into(),
+    };
+    Ok(UnappliedForceKind::Ligament {
+        path: path.ok_or_else(|| missing("GeometryPath"))?,
+        path_wraps: Vec::new(),
+        resting_length: resting_length.ok_or_else(|| missing("resting_length"))?,
+        pcsa_force,
+        force_length_curve: curve.ok_or_else(|| missing("force_length_curve"))?,
     })
 }
 

@@ -1,8 +1,8 @@
-//! Wrap objects (`WrapCylinder`, `WrapSphere`, `WrapEllipsoid` in a body's `WrapObjectSet`) and
-//! the `PathWrap`s of a `GeometryPath`, with OpenSim 4's property defaults: cylinder radius and
-//! length 1 m, sphere radius 0.05 m, no translation or rotation, `quadrant` "all", `method`
-//! "hybrid", `range` −1 −1. `WrapTorus`, the `axial` method and wrap objects on offset frames are
-//! refused with the element's name and line.
+//! Wrap objects (`WrapCylinder`, `WrapSphere`, `WrapEllipsoid`, `WrapTorus` in a body's
+//! `WrapObjectSet`) and the `PathWrap`s of a `GeometryPath`, with OpenSim 4's property defaults:
+//! cylinder radius and length 1 m, sphere radius 0.05 m, torus inner and outer radii 0.01 and
+//! 0.05 m, no translation or rotation, `quadrant` "all", `method` "hybrid", `range` −1 −1. The
+//! `axial` method and wrap objects on offset frames are refused with the element's name and line.
 
 use nalgebra::{Isometry3, Translation3, Vector3};
 
@@ -29,7 +29,10 @@ pub(super) struct ReadSurface {
 
 /// Whether the reader reads wrap objects of this element type.
 pub(super) fn is_supported(tag: &str) -> bool {
-    matches!(tag, "WrapCylinder" | "WrapSphere" | "WrapEllipsoid")
+    matches!(
+        tag,
+        "WrapCylinder" | "WrapSphere" | "WrapEllipsoid" | "WrapTorus"
+    )
 }
 
 /// One entry of a `WrapObjectSet`.
@@ -37,8 +40,8 @@ pub(super) fn read_surface(w: El, ctx: &mut Ctx) -> Result<ReadSurface, OsimErro
     let tag = w.tag();
     if !is_supported(tag) {
         return Err(w.unsupported(
-            "this wrap object type is not supported (WrapCylinder, WrapSphere and WrapEllipsoid \
-             are); ReadOptions::ignore_wrapping reads the model without wrapping",
+            "this wrap object type is not supported (WrapCylinder, WrapSphere, WrapEllipsoid and \
+             WrapTorus are); ReadOptions::ignore_wrapping reads the model without wrapping",
         ));
     }
     if w.name().is_empty() {
@@ -47,6 +50,7 @@ pub(super) fn read_surface(w: El, ctx: &mut Ctx) -> Result<ReadSurface, OsimErro
     let (mut active, mut rotation, mut translation) = (true, Vector3::zeros(), Vector3::zeros());
     let mut quadrant = Quadrant::ALL;
     let (mut radius, mut length, mut radii) = (None, None, None);
+    let (mut inner, mut outer) = (None, None);
     let positive = |c: El| -> Result<f64, OsimError> {
         let v = c.f64()?;
         if v > 0.0 && v.is_finite() {
@@ -63,6 +67,8 @@ pub(super) fn read_surface(w: El, ctx: &mut Ctx) -> Result<ReadSurface, OsimErro
             ("quadrant", _) => quadrant = read_quadrant(c)?,
             ("radius", "WrapCylinder" | "WrapSphere") => radius = Some(positive(c)?),
             ("length", "WrapCylinder") => length = Some(positive(c)?),
+            ("inner_radius", "WrapTorus") => inner = Some(positive(c)?),
+            ("outer_radius", "WrapTorus") => outer = Some(positive(c)?),
             ("dimensions", "WrapEllipsoid") => {
                 let v = c.vec3()?;
                 if !v.iter().all(|x| *x > 0.0) {
@@ -81,6 +87,16 @@ pub(super) fn read_surface(w: El, ctx: &mut Ctx) -> Result<ReadSurface, OsimErro
         "WrapSphere" => WrapShape::Sphere {
             radius: radius.unwrap_or(0.05),
         },
+        "WrapTorus" => {
+            let inner = inner.unwrap_or(0.01);
+            let outer = outer.unwrap_or(0.05);
+            if outer <= inner {
+                return Err(w.invalid(format!(
+                    "the torus's outer_radius {outer} m must exceed its inner_radius {inner} m"
+                )));
+            }
+            WrapShape::Torus { inner, outer }
+        }
         _ => WrapShape::Ellipsoid {
             radii: radii.ok_or_else(|| OsimError::Missing {
                 site: w.site(),
@@ -190,14 +206,16 @@ pub(super) fn read_path_wrap(
     })
 }
 
-/// The model's wrapping: surfaces on their bodies, path wraps on their surfaces.
+/// The model's wrapping: surfaces on their bodies, the muscles' path wraps on their surfaces;
+/// and the ligaments' path wraps, on the same surfaces, in the order given.
 pub(super) fn resolve(
     raw: Vec<RawSurface>,
     raw_wraps: Vec<RawPathWrap>,
+    raw_other_wraps: Vec<RawPathWrap>,
     tree: &Tree,
     model_el: El,
     unsupported: &mut Vec<(String, OsimError)>,
-) -> Result<Wrapping, OsimError> {
+) -> Result<(Wrapping, Vec<PathWrap>), OsimError> {
     let mut surfaces = Vec::with_capacity(raw.len());
     for r in raw {
         let body = tree.body(&r.owner).ok_or_else(|| OsimError::Invalid {
@@ -211,6 +229,23 @@ pub(super) fn resolve(
         })?;
         surfaces.push(WrapSurface { body, ..r.surface });
     }
+    let path_wraps = resolve_wraps(raw_wraps, &surfaces, unsupported)?;
+    let other = resolve_wraps(raw_other_wraps, &surfaces, unsupported)?;
+    Ok((
+        Wrapping {
+            surfaces,
+            path_wraps,
+        },
+        other,
+    ))
+}
+
+/// Path wraps on their surfaces, their ranges checked.
+fn resolve_wraps(
+    raw_wraps: Vec<RawPathWrap>,
+    surfaces: &[WrapSurface],
+    unsupported: &mut Vec<(String, OsimError)>,
+) -> Result<Vec<PathWrap>, OsimError> {
     let mut path_wraps = Vec::with_capacity(raw_wraps.len());
     for w in raw_wraps {
         let Some(surface) = surfaces.iter().position(|s| s.name == w.surface_name) else {
@@ -239,8 +274,5 @@ pub(super) fn resolve(
         }
         path_wraps.push(PathWrap { surface, ..w.wrap });
     }
-    Ok(Wrapping {
-        surfaces,
-        path_wraps,
-    })
+    Ok(path_wraps)
 }

@@ -1,9 +1,9 @@
 //! Wrapping of one straight path segment over one surface, as OpenSim 4.6 computes it
-//! (`WrapObject::wrapLine` of `WrapCylinder`, `WrapSphere`, `WrapEllipsoid`), and the order in
+//! (`WrapObject::wrapLine` of `WrapCylinder`, `WrapSphere`, `WrapEllipsoid`, `WrapTorus`), and the order in
 //! which a path's wraps are applied ([`wrapped_path`], OpenSim's `GeometryPath::applyWrapObjects`).
 //!
 //! Everything here is in the surface's own frame (m): the cylinder's axis is its z axis, sphere and
-//! ellipsoid are centred on its origin. A segment from `p1` to `p2` either does not touch the
+//! ellipsoid are centred on its origin, the torus is about its z axis. A segment from `p1` to `p2` either does not touch the
 //! surface, or is replaced by `p1 → r1`, a curve on the surface from `r1` to `r2` of length
 //! [`Wrap::length`], and `r2 → p2`. The `quadrant` keeps the curve on one side (the half-space
 //! `sign·x[axis] ≥ 0`).
@@ -22,6 +22,7 @@ pub mod cylinder;
 pub mod ellipsoid;
 pub mod path;
 pub mod sphere;
+pub mod torus;
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -51,6 +52,9 @@ pub enum Outcome {
     Wrapped(Wrap),
     /// It wraps and this segment must take the wrap (the straight segment crosses the surface).
     Mandatory(Wrap),
+    /// Reported as wrapped with nothing to wrap (OpenSim's torus when its cylinder does not
+    /// wrap): no tangent points, but "wrapped" for the wrap-order rule.
+    Reported,
 }
 
 impl Outcome {
@@ -107,6 +111,9 @@ pub fn wrap_segment(
         }
         WrapShape::Sphere { radius } => sphere::wrap(radius, quadrant, p1, p2),
         WrapShape::Ellipsoid { radii } => ellipsoid::wrap(&radii, quadrant, method, p1, p2),
+        WrapShape::Torus { inner, outer } => {
+            torus::wrap(inner, outer, quadrant, single_wrap, p1, p2)
+        }
     }
 }
 

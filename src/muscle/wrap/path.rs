@@ -232,7 +232,9 @@ pub fn wrapped_path(
                 out.result[i] = match outcome {
                     Outcome::NoWrap => Code::NoWrap,
                     Outcome::InsideRadius => Code::InsideRadius,
-                    Outcome::Wrapped(_) | Outcome::Mandatory(_) => Code::Wrapped,
+                    Outcome::Wrapped(_) | Outcome::Mandatory(_) | Outcome::Reported => {
+                        Code::Wrapped
+                    }
                 };
                 match outcome {
                     Outcome::Mandatory(wr) => {
