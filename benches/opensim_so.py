@@ -3,7 +3,11 @@ cross-check tests/python/test_opensim_so.py sets it up (DeGrooteFregly2016Muscle
 reserves on the six independent coordinates, a quadratic trajectory at ≈ 1 G), for a Rust bench
 binary to compare with our step.
 
-Usage: `.venv/bin/python benches/opensim_so.py [--frames N] [--repeats R]`
+Usage: `.venv/bin/python benches/opensim_so.py [--frames N] [--repeats R] [--model hyoid|arm26]`
+
+With `--model arm26` it times the same AnalyzeTool set-up on the bundled arm26 (6 Thelen2003
+muscles, its own muscle model; reserves of 10 N·m on both coordinates) along an elbow flexion from
+0.5 to 1.5 rad in 1 s at a fixed shoulder: the peer of the elbow bench (`benches/elbow.rs`).
 
 Prints one machine-readable line (JSON) on stdout; OpenSim's log goes to stderr:
 `{"bench": "opensim_so", "ms_per_frame": ..., "setup_ms": ..., "frames": N, ...}`.
@@ -60,10 +64,47 @@ def timed_run(tmp, tag, n, traj, repeats):
     return best
 
 
+ARM26 = pathlib.Path(__file__).resolve().parents[1] / "data" / "arm26" / "arm26.osim"
+
+
+def arm26_model():
+    """arm26 with reserve actuators on its two coordinates."""
+    model = opensim.Model(str(ARM26))
+    for name in ("r_shoulder_elev", "r_elbow_flex"):
+        reserve = opensim.CoordinateActuator(name)
+        reserve.setName(f"reserve_{name}")
+        reserve.setOptimalForce(10.0)
+        reserve.setMinControl(-1e3)
+        reserve.setMaxControl(1e3)
+        model.addForce(reserve)
+    model.finalizeConnections()
+    return model
+
+
+def arm26_timed_run(tmp, tag, n, repeats):
+    best = math.inf
+    for r in range(repeats):
+        model = arm26_model()
+        state = model.initSystem()
+        coords = model.getCoordinateSet()
+        frames = []
+        for i in range(n):
+            t = i / (n - 1)
+            values = {"r_shoulder_elev": 0.3, "r_elbow_flex": 0.5 + t}
+            frames.append({"coordinates": [{"name": coords.get(k).getName(), "value": values[coords.get(k).getName()]} for k in range(coords.getSize())]})
+        so_test.FRAMES = n
+        start = time.perf_counter()
+        times, _, _ = so_test.opensim_so(tmp, f"{tag}_{r}", model, frames)
+        best = min(best, time.perf_counter() - start)
+        assert len(times) == n, f"{len(times)} frames solved of {n}"
+    return best
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--frames", type=int, default=41, help="frames of the long run (default 41)")
     parser.add_argument("--repeats", type=int, default=2, help="runs of each length; the best counts (default 2)")
+    parser.add_argument("--model", choices=["hyoid", "arm26"], default="hyoid", help="the model (default hyoid)")
     args = parser.parse_args()
     if args.frames <= SHORT:
         parser.error(f"--frames must be more than {SHORT}")
@@ -73,12 +114,18 @@ def main():
     sys.stdout.flush()
     stdout_fd = os.dup(1)
     os.dup2(2, 1)
-    base, independent = so_test.dgf_model((0.0, -so_test.G0, 0.0))
-    _, traj = next(so_test.runs(random.Random(42), base, independent))
     with tempfile.TemporaryDirectory() as d:
         tmp = pathlib.Path(d)
-        short = timed_run(tmp, "short", SHORT, traj, args.repeats)
-        long = timed_run(tmp, "long", args.frames, traj, args.repeats)
+        if args.model == "arm26":
+            muscles = arm26_model().getMuscles().getSize()
+            short = arm26_timed_run(tmp, "short", SHORT, args.repeats)
+            long = arm26_timed_run(tmp, "long", args.frames, args.repeats)
+        else:
+            base, independent = so_test.dgf_model((0.0, -so_test.G0, 0.0))
+            muscles = base.getMuscles().getSize()
+            _, traj = next(so_test.runs(random.Random(42), base, independent))
+            short = timed_run(tmp, "short", SHORT, traj, args.repeats)
+            long = timed_run(tmp, "long", args.frames, traj, args.repeats)
     per_frame = (long - short) / (args.frames - SHORT)
     sys.stdout.flush()
     os.dup2(stdout_fd, 1)
@@ -89,7 +136,8 @@ def main():
                 "ms_per_frame": round(per_frame * 1e3, 3),
                 "setup_ms": round((short - SHORT * per_frame) * 1e3, 1),
                 "frames": args.frames,
-                "muscles": base.getMuscles().getSize(),
+                "model": args.model,
+                "muscles": muscles,
                 "opensim": opensim.GetVersion(),
             }
         )

@@ -243,8 +243,8 @@ fn mobl_arms_reads_whole_with_its_tori_ligaments_and_limit_forces() {
     assert_eq!(
         delt3.shape,
         WrapShape::Torus {
-            inner: 0.040000000000000001,
-            outer: 0.059999999999999998
+            inner: 0.04,
+            outer: 0.06
         }
     );
     let class = |c: &str| {
@@ -264,7 +264,7 @@ fn mobl_arms_reads_whole_with_its_tori_ligaments_and_limit_forces() {
         limit.kind,
         UnappliedForceKind::CoordinateLimit {
             coordinate: elbow,
-            upper_stiffness: 0.30370000000000003,
+            upper_stiffness: 0.3037,
             upper_limit: 85.0,
             lower_stiffness: 100.0,
             lower_limit: 14.0,
@@ -295,17 +295,18 @@ fn mobl_arms_reads_whole_with_its_tori_ligaments_and_limit_forces() {
     assert_eq!(path.len(), 2);
     assert_eq!(path_wraps.len(), 1);
     assert_eq!(m.wrapping.surfaces[path_wraps[0].surface].name, "LIGhh_s");
-    assert_eq!(
-        (*resting_length, *pcsa_force),
-        (0.050099999999999999, 1120.8699999999999)
-    );
+    assert_eq!((*resting_length, *pcsa_force), (0.0501, 1120.87));
     assert!((force_length_curve.value(1.1) - 0.07).abs() < 1e-12);
-    // Put to use, the model is refused, its unapplied forces named.
+    // Put to use, the model is refused, its unapplied forces named; the pilot assembly (the
+    // simulator's and the FMU's way in) refuses it so.
     let e = m.require_applied_forces().unwrap_err().to_string();
     assert!(
         e.contains("4 Ligament") && e.contains("14 CoordinateLimitForce") && e.contains("line"),
         "{e}"
     );
+    let settings = aviator_neck::model::pilot::PilotSettings::default();
+    let e = aviator_neck::model::pilot::assemble_pilot(&m, &settings).unwrap_err();
+    assert!(e.to_string().contains("Ligament"), "{e}");
 }
 
 #[test]

@@ -125,3 +125,48 @@ fn wrapped_paths_allocate_nothing_after_construction() {
     });
     assert_eq!(allocations, 0);
 }
+
+/// Remembered segment wraps change no result: a workspace that has been through other poses gives
+/// bitwise the lengths and moment arms of a fresh one, on arm26 and the 7M elbow.
+#[test]
+fn remembered_wraps_give_bitwise_the_fresh_results() {
+    let (arm26, _) = arm26();
+    let (elbow, _) = aviator_neck::model::elbow::mobl_elbow().unwrap();
+    for model in [&arm26, &elbow] {
+        let n = model.coordinates.len();
+        let q0: Vec<f64> = model.coordinates.iter().map(|c| c.default_value).collect();
+        let pose = |k: usize| {
+            let mut q = q0.clone();
+            for (i, c) in model.coordinates.iter().enumerate() {
+                if !c.locked {
+                    q[i] = c.range[0] + (c.range[1] - c.range[0]) * (0.1 + 0.08 * k as f64);
+                }
+            }
+            q
+        };
+        let qd = vec![0.0; n];
+        let mut ws = DynamicsWorkspace::new(model).unwrap();
+        let mut used = PathWorkspace::new(model, &ws, None).unwrap();
+        for k in 0..10 {
+            let q = pose(k);
+            muscle_paths(model, &q, &qd, &mut ws, &mut used).unwrap();
+            let mut fresh_ws = DynamicsWorkspace::new(model).unwrap();
+            let mut fresh = PathWorkspace::new(model, &fresh_ws, None).unwrap();
+            muscle_paths(model, &q, &qd, &mut fresh_ws, &mut fresh).unwrap();
+            for m in 0..model.muscles.len() {
+                assert_eq!(used.length[m].to_bits(), fresh.length[m].to_bits());
+                for c in 0..n {
+                    assert_eq!(
+                        used.moment_arm[(m, c)].to_bits(),
+                        fresh.moment_arm[(m, c)].to_bits(),
+                        "{} about {c} at pose {k}",
+                        model.muscles[m].name
+                    );
+                }
+            }
+            // And again at the same pose, everything remembered.
+            muscle_paths(model, &q, &qd, &mut ws, &mut used).unwrap();
+            assert_eq!(used.length, fresh.length);
+        }
+    }
+}

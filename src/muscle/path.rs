@@ -999,8 +999,11 @@ struct WrappedMuscle {
 #[derive(Debug, Clone)]
 struct WrappedMuscles {
     muscles: Vec<WrappedMuscle>,
-    /// Kinematics at the displaced states.
+    /// Kinematics at the states displaced forwards and backwards: two workspaces, so that the
+    /// muscles differenced along one direction after another share each side's kinematics
+    /// (the workspace keeps them while q is bitwise the same).
     dws: DynamicsWorkspace,
+    dws_minus: DynamicsWorkspace,
     q: Vec<f64>,
     ground: Vec<Vector3<f64>>,
     active: Vec<bool>,
@@ -1104,6 +1107,7 @@ impl WrappedMuscles {
         Ok(WrappedMuscles {
             muscles: wrapped,
             dws: dws.clone(),
+            dws_minus: dws.clone(),
             q: vec![0.0; dws.n_coordinates()],
             ground: vec![Vector3::zeros(); max_points],
             active: vec![true; max_points],
@@ -1243,9 +1247,14 @@ impl WrappedMuscles {
         for &(i, v) in direction {
             self.q[i] += step * v;
         }
-        ensure_positions(&mut self.dws, &self.q);
+        let dws = if step > 0.0 {
+            &mut self.dws
+        } else {
+            &mut self.dws_minus
+        };
+        ensure_positions(dws, &self.q);
         let wm = &mut self.muscles[k];
-        let x = &self.dws.x_ground_body;
+        let x = &dws.x_ground_body;
         for (j, p) in wm.points.iter().enumerate() {
             let (g, a) = point_at(p, x, &self.q);
             self.ground[j] = g;

@@ -85,6 +85,7 @@ pub fn hyoid_from_csv() -> Model {
         muscles: vec![],
         bushings: vec![],
         wrapping: Default::default(),
+        unapplied_forces: Vec::new(),
         gravity: Vector3::new(0.0, -9.80665, 0.0),
     };
     for r in rows("hyoid12_bodies.csv") {

@@ -119,6 +119,7 @@ pub fn empty_model(name: &str) -> Model {
         muscles: vec![],
         bushings: vec![],
         wrapping: Default::default(),
+        unapplied_forces: Vec::new(),
         gravity: Vector3::new(0.0, -G, 0.0),
     }
 }

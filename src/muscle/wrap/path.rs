@@ -70,6 +70,37 @@ pub struct WrappedPath {
     cached: Vec<[Option<Vector3<f64>>; 2]>,
     order: Vec<usize>,
     result: Vec<Code>,
+    /// The last [`MEMO_CAPACITY`] segment wraps, newest at `memo_next − 1` (ring).
+    memo: Vec<Memo>,
+    memo_next: usize,
+}
+
+/// Segment wraps remembered per path workspace. A wrap is a pure function of its segment's ends
+/// in the surface frame (and the surface, method and single-wrap flag), so a segment whose ends
+/// and surface did not move relative to each other is not wrapped again: the shoulder-side
+/// segments while only the elbow moves, the moment-arm differences about a coordinate that does
+/// not move them, the repeated passes of a multi-wrap path, a held pose. Equal means bitwise
+/// equal, so the result is the one computed.
+const MEMO_CAPACITY: usize = 64;
+
+#[derive(Debug, Clone, Copy)]
+struct Memo {
+    surface: usize,
+    method: WrapMethod,
+    single_wrap: bool,
+    ends: [u64; 6],
+    outcome: Outcome,
+}
+
+fn bits(p1: &Vector3<f64>, p2: &Vector3<f64>) -> [u64; 6] {
+    [
+        p1.x.to_bits(),
+        p1.y.to_bits(),
+        p1.z.to_bits(),
+        p2.x.to_bits(),
+        p2.y.to_bits(),
+        p2.z.to_bits(),
+    ]
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,7 +120,50 @@ impl WrappedPath {
             cached: vec![[None; 2]; n_wraps],
             order: Vec::with_capacity(n_wraps),
             result: Vec::with_capacity(n_wraps),
+            memo: Vec::with_capacity(MEMO_CAPACITY),
+            memo_next: 0,
         }
+    }
+
+    /// [`wrap_segment`] of `p1 → p2` (m, surface frame) over `spec`'s surface, remembered.
+    fn wrap_remembered(
+        &mut self,
+        spec: &WrapInput,
+        single_wrap: bool,
+        p1: &Vector3<f64>,
+        p2: &Vector3<f64>,
+    ) -> Outcome {
+        let ends = bits(p1, p2);
+        // Compared element by element (an array comparison is a memcmp call).
+        let same = |m: &Memo| {
+            m.surface == spec.surface
+                && m.ends[0] == ends[0]
+                && m.ends[1] == ends[1]
+                && m.ends[2] == ends[2]
+                && m.ends[3] == ends[3]
+                && m.ends[4] == ends[4]
+                && m.ends[5] == ends[5]
+                && m.method == spec.method
+                && m.single_wrap == single_wrap
+        };
+        if let Some(m) = self.memo.iter().find(|m| same(m)) {
+            return m.outcome;
+        }
+        let outcome = wrap_segment(&spec.shape, spec.quadrant, spec.method, single_wrap, p1, p2);
+        let memo = Memo {
+            surface: spec.surface,
+            method: spec.method,
+            single_wrap,
+            ends,
+            outcome,
+        };
+        if self.memo.len() < MEMO_CAPACITY {
+            self.memo.push(memo);
+        } else {
+            self.memo[self.memo_next] = memo;
+        }
+        self.memo_next = (self.memo_next + 1) % MEMO_CAPACITY;
+        outcome
     }
 
     /// Whether the segment from vertex `i` to `i + 1` is a curve on a surface.
@@ -221,14 +295,7 @@ pub fn wrapped_path(
                 let (g1, g2) = (out.vertices[pt1].1, out.vertices[pt1 + 1].1);
                 let p1 = x.inverse_transform_point(&g1);
                 let p2 = x.inverse_transform_point(&g2);
-                let outcome = wrap_segment(
-                    &spec.shape,
-                    spec.quadrant,
-                    spec.method,
-                    single_wrap,
-                    &p1,
-                    &p2,
-                );
+                let outcome = out.wrap_remembered(spec, single_wrap, &p1, &p2);
                 out.result[i] = match outcome {
                     Outcome::NoWrap => Code::NoWrap,
                     Outcome::InsideRadius => Code::InsideRadius,
