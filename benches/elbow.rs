@@ -10,7 +10,10 @@
 //!   angles swept over 0–130°, which a moving elbow adds to each step (the hold's angle is fixed,
 //!   so the hold computes them once).
 //!
-//! `cargo bench --bench elbow` (`-- --no-opensim` to skip the peer; `-- --seconds S` for the
+//! MyoSuite's fatigable elbow (`benches/myosuite_elbow.py`) runs too when its separate venv
+//! `target/myosuite-venv` exists (the script says how to make it).
+//!
+//! `cargo bench --bench elbow` (`-- --no-opensim` to skip the peers; `-- --seconds S` for the
 //! simulated hold, default 20 s; `-- --paths-only` for one sweep of the reduced path evaluation,
 //! to profile). Wall-clock times on a shared machine: the bench prints the
 //! median and the best of several repeats.
@@ -78,20 +81,16 @@ fn path_evaluation(reduced: bool) -> f64 {
     start.elapsed().as_secs_f64() / n as f64
 }
 
-/// OpenSim's static optimisation cost per frame on arm26 (s), from `benches/opensim_so.py`.
-fn opensim_so_per_frame() -> Result<f64, String> {
+/// The one JSON line a peer script prints, run with `python`.
+fn peer(python: &Path, script: &str, args: &[&str]) -> Result<serde_json::Value, String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let python = root.join(".venv/bin/python");
-    let script = root.join("benches/opensim_so.py");
+    let script = root.join(script);
     if !python.is_file() {
-        return Err(format!(
-            "{} missing (run scripts/setup.sh)",
-            python.display()
-        ));
+        return Err(format!("{} missing", python.display()));
     }
-    let out = Command::new(&python)
+    let out = Command::new(python)
         .arg(&script)
-        .args(["--model", "arm26"])
+        .args(args)
         .output()
         .map_err(|e| format!("{}: {e}", script.display()))?;
     if !out.status.success() {
@@ -104,9 +103,30 @@ fn opensim_so_per_frame() -> Result<f64, String> {
     let text = String::from_utf8_lossy(&out.stdout);
     text.lines()
         .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
-        .find_map(|v| v.get("ms_per_frame")?.as_f64())
+        .next()
+        .ok_or_else(|| format!("no JSON line in: {text}"))
+}
+
+/// OpenSim's static optimisation cost per frame on arm26 (s), from `benches/opensim_so.py`.
+fn opensim_so_per_frame() -> Result<f64, String> {
+    let python = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python");
+    let v = peer(&python, "benches/opensim_so.py", &["--model", "arm26"])?;
+    v.get("ms_per_frame")
+        .and_then(|x| x.as_f64())
         .map(|ms| ms * 1e-3)
-        .ok_or_else(|| format!("no JSON line with ms_per_frame in: {text}"))
+        .ok_or_else(|| format!("no ms_per_frame in {v}"))
+}
+
+/// MyoSuite's fatigable elbow: environment steps per second and simulated seconds per step.
+fn myosuite_elbow() -> Result<(f64, f64), String> {
+    let python = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/myosuite-venv/bin/python");
+    let v = peer(&python, "benches/myosuite_elbow.py", &[])?;
+    let get = |k: &str| {
+        v.get(k)
+            .and_then(|x| x.as_f64())
+            .ok_or_else(|| format!("no {k} in {v}"))
+    };
+    Ok((get("steps_per_s")?, get("sim_s_per_step")?))
 }
 
 fn main() {
@@ -175,6 +195,18 @@ fn main() {
                 so / step_7m
             ),
             Err(e) => println!("\nOpenSim peer not run: {e}"),
+        }
+        match myosuite_elbow() {
+            Ok((rate, dt)) => println!(
+                "MyoSuite 3.0.0 myoFatiElbowPose1D6MRandom-v0 (6 muscles, CumulativeFatigue, \
+                 MuJoCo): {rate:.0} steps/s of {dt} s: real-time factor {:.0}×; per step the 7M \
+                 hold step is {:.0}× faster",
+                rate * dt,
+                1.0 / (rate * step_7m)
+            ),
+            Err(e) => {
+                println!("MyoSuite peer not run ({e}; see benches/myosuite_elbow.py for its venv)")
+            }
         }
     }
 }

@@ -15,11 +15,13 @@
 //! constraints that are switched off (`appliesForce`/`isEnforced` false), and muscle properties
 //! the core's rigid-tendon muscle has no use for (Millard/Thelen curve shapes, tendon
 //! compliance, initial states). Wrapping surfaces (`WrapCylinder`, `WrapSphere`,
-//! `WrapEllipsoid` in the `WrapObjectSet`s of bodies and ground) and each path's `PathWrapSet`
-//! are read into [`Model::wrapping`](super::Model::wrapping); `WrapTorus`, the `axial` method
-//! and wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a
-//! model without any wrapping. `CoordinateLimitForce`, `Ligament`, other joint types and other
-//! constraints are errors.
+//! `WrapEllipsoid`, `WrapTorus` in the `WrapObjectSet`s of bodies and ground) and each path's
+//! `PathWrapSet` are read into [`Model::wrapping`](super::Model::wrapping); the `axial` method and
+//! wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a model
+//! without any wrapping. `Ligament` and `CoordinateLimitForce` are read into
+//! [`Model::unapplied_forces`](super::Model::unapplied_forces), which the step does not apply
+//! ([`Model::require_applied_forces`](super::Model::require_applied_forces) refuses them where a
+//! model is put to use). Other force types, other joint types and other constraints are errors.
 //!
 //! Semantics follow OpenSim 4 (opensim-core and Simbody sources):
 //! * `PhysicalOffsetFrame` `orientation` is a body-fixed x-y-z rotation sequence,

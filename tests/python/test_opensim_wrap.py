@@ -1,6 +1,7 @@
 """Cross-check of wrapped muscle paths against OpenSim 4.6: lengths and moment arms of the arm26
-muscles and of MoBL-ARMS 41's seven elbow muscles at poses drawn over the elbow's range (and the
-shoulder's), where the paths wrap and unwrap.
+muscles, of MoBL-ARMS 41's seven elbow muscles and of its eleven muscles that wrap over a
+WrapTorus, at poses drawn over the elbow's range (and the shoulder's, forearm's and wrist's),
+where the paths wrap and unwrap. Both sides read the whole packaged MoBL-ARMS 41 file.
 
 Our values come from `examples/path_lengths.rs` (our reader, kinematics and wrapping on the same
 .osim); every coordinate is set explicitly on both sides (OpenSim's without enforcing its
