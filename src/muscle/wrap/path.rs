@@ -70,9 +70,9 @@ pub struct WrappedPath {
     cached: Vec<[Option<Vector3<f64>>; 2]>,
     order: Vec<usize>,
     result: Vec<Code>,
-    /// The last [`MEMO_CAPACITY`] segment wraps, newest at `memo_next − 1` (ring).
-    memo: Vec<Memo>,
-    memo_next: usize,
+    /// Segment wraps by the hash of their inputs ([`MEMO_SLOTS`] slots, a new one replacing
+    /// whatever shared its slot).
+    memo: Vec<Option<Memo>>,
 }
 
 /// Segment wraps remembered per path workspace. A wrap is a pure function of its segment's ends
@@ -81,7 +81,7 @@ pub struct WrappedPath {
 /// segments while only the elbow moves, the moment-arm differences about a coordinate that does
 /// not move them, the repeated passes of a multi-wrap path, a held pose. Equal means bitwise
 /// equal, so the result is the one computed.
-const MEMO_CAPACITY: usize = 64;
+const MEMO_SLOTS: usize = 256;
 
 #[derive(Debug, Clone, Copy)]
 struct Memo {
@@ -120,8 +120,7 @@ impl WrappedPath {
             cached: vec![[None; 2]; n_wraps],
             order: Vec::with_capacity(n_wraps),
             result: Vec::with_capacity(n_wraps),
-            memo: Vec::with_capacity(MEMO_CAPACITY),
-            memo_next: 0,
+            memo: vec![None; MEMO_SLOTS],
         }
     }
 
@@ -134,35 +133,34 @@ impl WrappedPath {
         p2: &Vector3<f64>,
     ) -> Outcome {
         let ends = bits(p1, p2);
-        // Compared element by element (an array comparison is a memcmp call).
-        let same = |m: &Memo| {
-            m.surface == spec.surface
-                && m.ends[0] == ends[0]
-                && m.ends[1] == ends[1]
-                && m.ends[2] == ends[2]
-                && m.ends[3] == ends[3]
-                && m.ends[4] == ends[4]
-                && m.ends[5] == ends[5]
-                && m.method == spec.method
-                && m.single_wrap == single_wrap
-        };
-        if let Some(m) = self.memo.iter().find(|m| same(m)) {
+        // A multiplicative hash of the inputs picks the slot.
+        let mut h = (spec.surface as u64).wrapping_add(u64::from(single_wrap) << 32);
+        h = h.wrapping_add(match spec.method {
+            WrapMethod::Hybrid => 0,
+            WrapMethod::Midpoint => 1 << 40,
+        });
+        for e in ends {
+            h = (h ^ e).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(23);
+        }
+        let slot = (h >> 56) as usize % MEMO_SLOTS.max(1);
+        if let Some(Some(m)) = self.memo.get(slot)
+            && m.surface == spec.surface
+            && m.ends == ends
+            && m.method == spec.method
+            && m.single_wrap == single_wrap
+        {
             return m.outcome;
         }
         let outcome = wrap_segment(&spec.shape, spec.quadrant, spec.method, single_wrap, p1, p2);
-        let memo = Memo {
-            surface: spec.surface,
-            method: spec.method,
-            single_wrap,
-            ends,
-            outcome,
-        };
-        if self.memo.len() < MEMO_CAPACITY {
-            self.memo.push(memo);
-        } else {
-            self.memo[self.memo_next] = memo;
+        if let Some(entry) = self.memo.get_mut(slot) {
+            *entry = Some(Memo {
+                surface: spec.surface,
+                method: spec.method,
+                single_wrap,
+                ends,
+                outcome,
+            });
         }
-        self.memo_next = (self.memo_next + 1) % MEMO_CAPACITY;
         outcome
     }
 
