@@ -15,9 +15,10 @@
 //! That is the stationary point of the distance to a circle of radius 2R, not R (OpenSim's
 //! residual carries a factor 2 too many); reproduced as OpenSim computes it. It is run from each
 //! end; the candidate nearer the true circle (radius R) wins, and c is its projection onto the
-//! circle. The search converges to a few 1e-10 m, so only its start, its trust region and which
-//! root it reaches matter for the result: those follow `lmdif`; its step inside the trust
-//! region is the exact one-dimensional solution, where `lmdif`'s `lmpar` stops within 10 % of it.
+//! circle. Where the residual has a zero the search converges to it to ~1e-10 m; where it has
+//! none it stops where its steps lead, so those are `lmdif`'s own, `lmpar`'s parameter search
+//! included (an exact one-dimensional step instead left ECU and ECRL up to 2.8e-7 and 2.8e-6 m
+//! from OpenSim).
 //!
 //! OpenSim's torus reports every segment as wrapped, even when the cylinder does not wrap: such a
 //! wrap has no tangent points and never lengthens the path, but it counts as wrapped for the
