@@ -15,11 +15,13 @@
 //! constraints that are switched off (`appliesForce`/`isEnforced` false), and muscle properties
 //! the core's rigid-tendon muscle has no use for (Millard/Thelen curve shapes, tendon
 //! compliance, initial states). Wrapping surfaces (`WrapCylinder`, `WrapSphere`,
-//! `WrapEllipsoid` in the `WrapObjectSet`s of bodies and ground) and each path's `PathWrapSet`
-//! are read into [`Model::wrapping`](super::Model::wrapping); `WrapTorus`, the `axial` method
-//! and wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a
-//! model without any wrapping. `CoordinateLimitForce`, `Ligament`, other joint types and other
-//! constraints are errors.
+//! `WrapEllipsoid`, `WrapTorus` in the `WrapObjectSet`s of bodies and ground) and each path's
+//! `PathWrapSet` are read into [`Model::wrapping`](super::Model::wrapping); the `axial` method and
+//! wrap objects on offset frames are errors, and [`ReadOptions::ignore_wrapping`] reads a model
+//! without any wrapping. `Ligament` and `CoordinateLimitForce` are read into
+//! [`Model::unapplied_forces`](super::Model::unapplied_forces), which the step does not apply
+//! ([`Model::require_applied_forces`](super::Model::require_applied_forces) refuses them where a
+//! model is put to use). Other force types, other joint types and other constraints are errors.
 //!
 //! Semantics follow OpenSim 4 (opensim-core and Simbody sources):
 //! * `PhysicalOffsetFrame` `orientation` is a body-fixed x-y-z rotation sequence,
@@ -63,7 +65,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 use thiserror::Error;
 
-use super::Model;
+use super::{Model, UnappliedForceKind};
 use xml::{El, Source, is_display_only};
 
 /// Where in a file an element is, for messages.
@@ -455,21 +457,31 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         muscles,
         bushings,
         path_wraps,
+        mut unapplied,
+        unapplied_wraps,
     } = match s.forces {
         Some(f) => forces::read_forces(f, &frames, &tree, ctx)?,
         None => forces::ForceSet {
             muscles: Vec::new(),
             bushings: Vec::new(),
             path_wraps: Vec::new(),
+            unapplied: Vec::new(),
+            unapplied_wraps: Vec::new(),
         },
     };
-    let wrapping = wrap::resolve(
+    let (wrapping, ligament_wraps) = wrap::resolve(
         std::mem::take(&mut ctx.surfaces),
         path_wraps,
+        unapplied_wraps,
         &tree,
         model_el,
         &mut ctx.unsupported_surfaces,
     )?;
+    for w in ligament_wraps {
+        if let UnappliedForceKind::Ligament { path_wraps, .. } = &mut unapplied[w.muscle].kind {
+            path_wraps.push(w);
+        }
+    }
     Ok(Model {
         name: model_el.name().to_string(),
         bodies: tree.bodies,
@@ -479,6 +491,7 @@ fn read_model(model_el: El, ctx: &mut Ctx) -> Result<Model, OsimError> {
         muscles,
         bushings,
         wrapping,
+        unapplied_forces: unapplied,
         gravity: s.gravity.unwrap_or(Vector3::new(0.0, -9.80665, 0.0)),
     })
 }

@@ -325,6 +325,8 @@ pub const SEAT_BACK_ANGLE_RANGE: (f64, f64) = (-0.2, 1.2);
 
 /// The HYOID neck as a seated pilot with a helmet (see the module documentation).
 pub fn assemble_pilot(neck: &Model, params: &PilotSettings) -> Result<Model, PilotError> {
+    neck.require_applied_forces()
+        .map_err(|e| PilotError::Model(e.to_string()))?;
     let (seat_min, seat_max) = SEAT_BACK_ANGLE_RANGE;
     check_range(
         "seat_back_angle",

@@ -70,6 +70,37 @@ pub struct WrappedPath {
     cached: Vec<[Option<Vector3<f64>>; 2]>,
     order: Vec<usize>,
     result: Vec<Code>,
+    /// Segment wraps by the hash of their inputs ([`MEMO_SLOTS`] slots, a new one replacing
+    /// whatever shared its slot).
+    memo: Vec<Option<Memo>>,
+}
+
+/// Segment wraps remembered per path workspace. A wrap is a pure function of its segment's ends
+/// in the surface frame (and the surface, method and single-wrap flag), so a segment whose ends
+/// and surface did not move relative to each other is not wrapped again: the shoulder-side
+/// segments while only the elbow moves, the moment-arm differences about a coordinate that does
+/// not move them, the repeated passes of a multi-wrap path, a held pose. Equal means bitwise
+/// equal, so the result is the one computed.
+const MEMO_SLOTS: usize = 256;
+
+#[derive(Debug, Clone, Copy)]
+struct Memo {
+    surface: usize,
+    method: WrapMethod,
+    single_wrap: bool,
+    ends: [u64; 6],
+    outcome: Outcome,
+}
+
+fn bits(p1: &Vector3<f64>, p2: &Vector3<f64>) -> [u64; 6] {
+    [
+        p1.x.to_bits(),
+        p1.y.to_bits(),
+        p1.z.to_bits(),
+        p2.x.to_bits(),
+        p2.y.to_bits(),
+        p2.z.to_bits(),
+    ]
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,7 +120,48 @@ impl WrappedPath {
             cached: vec![[None; 2]; n_wraps],
             order: Vec::with_capacity(n_wraps),
             result: Vec::with_capacity(n_wraps),
+            memo: vec![None; MEMO_SLOTS],
         }
+    }
+
+    /// [`wrap_segment`] of `p1 → p2` (m, surface frame) over `spec`'s surface, remembered.
+    fn wrap_remembered(
+        &mut self,
+        spec: &WrapInput,
+        single_wrap: bool,
+        p1: &Vector3<f64>,
+        p2: &Vector3<f64>,
+    ) -> Outcome {
+        let ends = bits(p1, p2);
+        // A multiplicative hash of the inputs picks the slot.
+        let mut h = (spec.surface as u64).wrapping_add(u64::from(single_wrap) << 32);
+        h = h.wrapping_add(match spec.method {
+            WrapMethod::Hybrid => 0,
+            WrapMethod::Midpoint => 1 << 40,
+        });
+        for e in ends {
+            h = (h ^ e).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(23);
+        }
+        let slot = (h >> 56) as usize % MEMO_SLOTS.max(1);
+        if let Some(Some(m)) = self.memo.get(slot)
+            && m.surface == spec.surface
+            && m.ends == ends
+            && m.method == spec.method
+            && m.single_wrap == single_wrap
+        {
+            return m.outcome;
+        }
+        let outcome = wrap_segment(&spec.shape, spec.quadrant, spec.method, single_wrap, p1, p2);
+        if let Some(entry) = self.memo.get_mut(slot) {
+            *entry = Some(Memo {
+                surface: spec.surface,
+                method: spec.method,
+                single_wrap,
+                ends,
+                outcome,
+            });
+        }
+        outcome
     }
 
     /// Whether the segment from vertex `i` to `i + 1` is a curve on a surface.
@@ -221,18 +293,13 @@ pub fn wrapped_path(
                 let (g1, g2) = (out.vertices[pt1].1, out.vertices[pt1 + 1].1);
                 let p1 = x.inverse_transform_point(&g1);
                 let p2 = x.inverse_transform_point(&g2);
-                let outcome = wrap_segment(
-                    &spec.shape,
-                    spec.quadrant,
-                    spec.method,
-                    single_wrap,
-                    &p1,
-                    &p2,
-                );
+                let outcome = out.wrap_remembered(spec, single_wrap, &p1, &p2);
                 out.result[i] = match outcome {
                     Outcome::NoWrap => Code::NoWrap,
                     Outcome::InsideRadius => Code::InsideRadius,
-                    Outcome::Wrapped(_) | Outcome::Mandatory(_) => Code::Wrapped,
+                    Outcome::Wrapped(_) | Outcome::Mandatory(_) | Outcome::Reported => {
+                        Code::Wrapped
+                    }
                 };
                 match outcome {
                     Outcome::Mandatory(wr) => {
