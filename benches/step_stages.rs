@@ -5,7 +5,8 @@
 //! every cervical rotation independent (Zhou et al.) is timed too.
 //!
 //! `cargo bench --bench step_stages` (`-- --steps N` to change the number of timed steps;
-//! `-- --no-opensim` to skip the peer).
+//! `-- --no-opensim` to skip the peer; `-- --only look-ahead|check-6|independent` to run one
+//! mode, as for counting its instructions under callgrind).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -95,20 +96,39 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .map_or(5000, |s| s.parse().expect("--steps N"));
     let with_opensim = !args.iter().any(|a| a == "--no-opensim");
+    let only = args
+        .iter()
+        .position(|a| a == "--only")
+        .map(|i| args.get(i + 1).map_or("", String::as_str));
+    if let Some(o) = only
+        && !["look-ahead", "check-6", "independent"].contains(&o)
+    {
+        panic!("--only {o}: expected look-ahead, check-6 or independent");
+    }
     let mut per_step = Vec::new();
-    for (preset, coupling, label) in [
+    for (key, preset, coupling, label) in [
         (
+            "look-ahead",
             PosturePreset::LookAhead,
             CouplingMode::Coupled,
             "look-ahead",
         ),
-        (PosturePreset::Check6, CouplingMode::Coupled, "check-6"),
         (
+            "check-6",
+            PosturePreset::Check6,
+            CouplingMode::Coupled,
+            "check-6",
+        ),
+        (
+            "independent",
             PosturePreset::LookAhead,
             CouplingMode::AllIndependent,
             "look-ahead, 24 independent rotations (Zhou)",
         ),
     ] {
+        if only.is_some_and(|o| o != key) {
+            continue;
+        }
         let (untimed, best, times) = measure(preset, coupling, steps);
         let total: f64 = times.seconds.iter().sum::<f64>() / times.steps as f64;
         println!("\n{label}, 7.5 G, {steps} steps of 1 ms:");
@@ -133,7 +153,7 @@ fn main() {
             per_step.push(untimed);
         }
     }
-    if with_opensim {
+    if with_opensim && !per_step.is_empty() {
         match opensim_so_per_frame() {
             Ok(so) => {
                 let ours = per_step.iter().cloned().fold(0.0, f64::max);
