@@ -46,6 +46,9 @@ pub(crate) enum Bound {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct BoxQpData<'a> {
     pub r: &'a [f64],
+    /// Per muscle, the rows `start..end` outside which its column of `r` is exactly zero
+    /// ([`nonzero_bands`]; the whole column for the unrolled sizes, which do not read it).
+    pub band: &'a [(u32, u32)],
     pub tau: &'a [f64],
     pub w: &'a [f64],
     /// 1/wᵢ.
@@ -56,12 +59,23 @@ pub(crate) struct BoxQpData<'a> {
 }
 
 impl BoxQpData<'_> {
-    /// Column i of R (muscle i's moment arms).
-    fn column(&self, i: usize) -> &[f64] {
+    /// The rows of column i of R (muscle i's moment arms) that can be nonzero, and the first.
+    fn column_band(&self, i: usize) -> (usize, &[f64]) {
         let n_c = self.tau.len();
-        &self.r[i * n_c..(i + 1) * n_c]
+        let (a, b) = self.band[i];
+        let (a, b) = (a as usize, b as usize);
+        (a, &self.r[i * n_c + a..i * n_c + b])
+    }
+
+    /// (Rᵀx)ᵢ over the rows of muscle i's band: the sum over the whole column less terms that
+    /// are exactly zero, which do not change it.
+    fn column_dot(&self, i: usize, x: &[f64]) -> f64 {
+        let (a, col) = self.column_band(i);
+        dot(col, &x[a..a + col.len()])
     }
 }
+
+pub(crate) use kernels::{UNROLLED_ROWS, nonzero_bands};
 
 /// Tolerances of one solve.
 #[derive(Debug, Clone, Copy)]

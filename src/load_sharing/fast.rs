@@ -14,7 +14,9 @@
 //! a bracket (regula falsi or bisection when it would leave it), and every box QP is
 //! warm-started from the previous one.
 
-use super::box_qp::{Bound, BoxQp, BoxQpData, Capped, Tolerances, shifted_torque};
+use super::box_qp::{
+    Bound, BoxQp, BoxQpData, Capped, Tolerances, UNROLLED_ROWS, nonzero_bands, shifted_torque,
+};
 
 /// The shifted min–max box QP with the current caps `hi`, borrowing the solver's fields one by
 /// one (so that `qp` stays free to borrow mutably).
@@ -22,6 +24,7 @@ macro_rules! min_max_data {
     ($s:ident, $problem:expr) => {
         BoxQpData {
             r: $problem.moment_arms.as_slice(),
+            band: &$s.band,
             tau: &$s.tau_shift,
             w: &$s.w,
             inv_w: &$s.inv_w,
@@ -57,6 +60,9 @@ pub struct FastSolver {
     f0: Vec<f64>,
     force_ref: f64,
     qp: BoxQp,
+    /// Per muscle, the rows of R outside which its column is exactly zero (refreshed per problem
+    /// beyond the unrolled sizes, whose kernels do not read it).
+    band: Vec<(u32, u32)>,
     w: Vec<f64>,
     inv_w: Vec<f64>,
     hi: Vec<f64>,
@@ -129,6 +135,7 @@ impl FastSolver {
             f0: f0.to_vec(),
             force_ref,
             qp: BoxQp::new(n_coord, n_m),
+            band: vec![(0, u32::try_from(n_coord).unwrap_or(u32::MAX)); n_m],
             w: vec![0.0; n_m],
             inv_w: vec![0.0; n_m],
             hi: vec![0.0; n_m],
@@ -163,6 +170,9 @@ impl FastSolver {
         let s = self.settings;
         // New data: no factor of M from the last problem may be reused.
         self.qp.begin_problem();
+        if self.n_c > UNROLLED_ROWS {
+            nonzero_bands(problem.moment_arms.as_slice(), self.n_c, &mut self.band);
+        }
         criterion_weights(s.criterion, problem, &self.f0, self.force_ref, &mut self.w)?;
         for (inv, w) in self.inv_w.iter_mut().zip(&self.w) {
             *inv = 1.0 / w;
@@ -182,6 +192,7 @@ impl FastSolver {
             _ => {
                 let data = BoxQpData {
                     r: problem.moment_arms.as_slice(),
+                    band: &self.band,
                     tau: problem.tau.as_slice(),
                     w: &self.w,
                     inv_w: &self.inv_w,
@@ -237,6 +248,7 @@ impl FastSolver {
         }
         let data = BoxQpData {
             r: problem.moment_arms.as_slice(),
+            band: &self.band,
             tau: &self.tau_shift,
             w: &self.w,
             inv_w: &self.inv_w,
@@ -258,6 +270,7 @@ impl FastSolver {
         let (slope, mut curvature, effort) = self.qp.capped_terms(
             &Capped {
                 r: problem.moment_arms.as_slice(),
+                band: &self.band,
                 range: &self.range,
                 w: &self.w,
                 hi: &self.hi,
@@ -304,6 +317,7 @@ impl FastSolver {
             }
             let data = BoxQpData {
                 r: problem.moment_arms.as_slice(),
+                band: &self.band,
                 tau: &self.tau_shift,
                 w: &self.w,
                 inv_w: &self.inv_w,
@@ -316,6 +330,7 @@ impl FastSolver {
             let (slope, h0, _) = self.qp.capped_terms(
                 &Capped {
                     r: problem.moment_arms.as_slice(),
+                    band: &self.band,
                     range: &self.range,
                     w: &self.w,
                     hi: &self.hi,
@@ -399,6 +414,7 @@ impl FastSolver {
                             .capped_terms(
                                 &Capped {
                                     r: problem.moment_arms.as_slice(),
+                                    band: &self.band,
                                     range: &self.range,
                                     w: &self.w,
                                     hi: &self.hi,

@@ -13,7 +13,7 @@
 //! which are fixed again (a single released force always moves inwards). The objective decreases strictly, so the method terminates.
 
 use super::super::dense::{cholesky_in_place, cholesky_solve_in_place};
-use super::{Bound, BoxQp, BoxQpData, BoxQpFailure, dot, form_newton_matrix, kernels};
+use super::{Bound, BoxQp, BoxQpData, BoxQpFailure, form_newton_matrix, kernels};
 
 /// Multiple of the machine epsilon taken as the round-off of a gradient entry, relative to the
 /// magnitude of its terms.
@@ -76,7 +76,7 @@ impl BoxQp {
                     if from == Bound::Free {
                         continue;
                     }
-                    let p = dot(d.column(i), lam) / d.w[i] - self.force[i];
+                    let p = d.column_dot(i, lam) / d.w[i] - self.force[i];
                     if (from == Bound::Lower && p < 0.0) || (from == Bound::Upper && p > 0.0) {
                         self.state[i] = from;
                         self.primal.released[i] = Bound::Free;
@@ -95,7 +95,7 @@ impl BoxQp {
                 if self.state[i] != Bound::Free {
                     continue;
                 }
-                let p = dot(d.column(i), lam) / d.w[i] - self.force[i];
+                let p = d.column_dot(i, lam) / d.w[i] - self.force[i];
                 let (bound, limit) = if p > 0.0 {
                     (Bound::Upper, d.hi[i])
                 } else if p < 0.0 {
@@ -116,7 +116,7 @@ impl BoxQp {
             }
             for i in 0..self.n_m {
                 if self.state[i] == Bound::Free {
-                    let target = dot(d.column(i), lam) / d.w[i];
+                    let target = d.column_dot(i, lam) / d.w[i];
                     self.force[i] = if alpha == 1.0 {
                         target
                     } else {
@@ -144,7 +144,7 @@ impl BoxQp {
             // its round-off.
             self.lambda.copy_from_slice(&self.primal.rhs);
             for i in 0..self.n_m {
-                self.u[i] = dot(d.column(i), &self.lambda);
+                self.u[i] = d.column_dot(i, &self.lambda);
             }
             // Release every fixed force whose multiplier has the wrong sign, measured as the
             // natural residual |∇ᵢ|/wᵢ (how far Fᵢ = clip(uᵢ/wᵢ) would move) less the round-off
@@ -159,10 +159,10 @@ impl BoxQp {
                     Bound::Upper if d.hi[i] > d.lo[i] => g,
                     _ => continue,
                 };
-                let scale: f64 = d
-                    .column(i)
+                let (a0, col) = d.column_band(i);
+                let scale: f64 = col
                     .iter()
-                    .zip(&self.lambda)
+                    .zip(&self.lambda[a0..])
                     .map(|(a, l)| (a * l).abs())
                     .sum::<f64>()
                     + (d.w[i] * self.force[i]).abs();

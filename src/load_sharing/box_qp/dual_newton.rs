@@ -158,8 +158,8 @@ impl BoxQp {
             ws.trial.evaluate(d);
             let mut alpha = 1.0;
             if dot(&ws.dir, &ws.trial.grad) < 0.0 {
-                for (du, col) in ws.du.iter_mut().zip(d.r.chunks_exact(n_c)) {
-                    *du = dot(col, &ws.dir);
+                for (i, du) in ws.du.iter_mut().enumerate() {
+                    *du = d.column_dot(i, &ws.dir);
                 }
                 alpha = ws.line_search(d, slope);
                 for j in 0..n_c {

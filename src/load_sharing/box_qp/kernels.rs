@@ -2,9 +2,14 @@
 //! forming the Newton matrix M. They are written once generic in the number of coordinates N, so
 //! that for the sizes a neck has (up to 12 independent coordinates) the per-muscle work — short
 //! dot products and a rank-one update of an N × N triangle — is unrolled by the compiler; other
-//! sizes (Zhou's 24 independent rotations) take the same code with a run-time N.
+//! sizes (Zhou's 24 independent rotations) take the same code with a run-time N, over each
+//! muscle's band of rows only: a muscle spans a few contiguous cervical levels, so half of R is
+//! exactly zero there (888 of 1728 entries for the HYOID neck's 24 rotations), and the Newton
+//! matrix costs Σ kᵢ(kᵢ+1)/2 rather than n_muscle·N(N+1)/2 (7.9 k against 21.6 k updates).
+//! Skipping exact zeros leaves every sum as it was: adding ±0 changes a nonzero sum not at all and
+//! a zero one at most in its sign (a column that is zero throughout, which no neck muscle has).
 
-use super::{Bound, BoxQpData};
+use super::{Bound, BoxQpData, dot};
 
 /// What the dual evaluation at one λ produces besides F, u and the states.
 #[derive(Debug, Clone, Copy)]
@@ -23,7 +28,28 @@ pub(super) struct DualOut<'a> {
     pub grad: &'a mut [f64],
 }
 
-/// Calls `$f::<N>` for N = n_c when 1 ≤ n_c ≤ 12, else `$dynamic`.
+/// The largest number of coordinates with kernels unrolled for it.
+pub(crate) const UNROLLED_ROWS: usize = 12;
+
+/// Per muscle, the smallest row range `start..end` outside which its column of `r` (n_c rows,
+/// column-major) is exactly zero (`0..0` for a zero column).
+pub(crate) fn nonzero_bands(r: &[f64], n_c: usize, band: &mut [(u32, u32)]) {
+    for (b, col) in band.iter_mut().zip(r.chunks_exact(n_c)) {
+        let start = col.iter().position(|&a| a != 0.0).unwrap_or(0);
+        let end = col.iter().rposition(|&a| a != 0.0).map_or(start, |e| e + 1);
+        // Rows fit u32 (the problem's coordinates).
+        *b = (start as u32, end as u32);
+    }
+}
+
+/// Column `col` of muscle `i` cut to its band, with the band's first row.
+#[inline(always)]
+fn banded<'a>(d: &BoxQpData, i: usize, col: &'a [f64]) -> (usize, &'a [f64]) {
+    let (a, b) = d.band[i];
+    (a as usize, &col[a as usize..b as usize])
+}
+
+/// Calls `$f::<N>` for N = n_c when 1 ≤ n_c ≤ 12 ([`UNROLLED_ROWS`]), else `$dynamic`.
 macro_rules! by_size {
     ($n:expr, $f:ident, $dynamic:ident, ($($arg:expr),*)) => {
         match $n {
@@ -122,13 +148,14 @@ fn evaluate_dynamic(d: &BoxQpData, lambda: &[f64], out: DualOut) -> DualValue {
     out.grad.fill(0.0);
     let mut dual = 0.0;
     for (i, col) in d.r.chunks_exact(n_c).enumerate() {
-        let u: f64 = col.iter().zip(lambda).map(|(a, l)| a * l).sum();
+        let (a0, col) = banded(d, i, col);
+        let u = dot(col, &lambda[a0..]);
         let (f, s) = clip(u, d.inv_w[i], d.lo[i], d.hi[i]);
         out.u[i] = u;
         out.force[i] = f;
         out.state[i] = s;
         dual += f * (0.5 * d.w[i] * f - u);
-        for (g, a) in out.grad.iter_mut().zip(col) {
+        for (g, a) in out.grad[a0..].iter_mut().zip(col) {
             *g += a * f;
         }
     }
@@ -170,13 +197,15 @@ fn newton_dynamic(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     for j in 0..n_c {
         m[j * (n_c + 1)] = 1.0 / d.w_res;
     }
-    for ((col, s), &inv) in d.r.chunks_exact(n_c).zip(state).zip(d.inv_w) {
+    for (i, ((col, s), &inv)) in d.r.chunks_exact(n_c).zip(state).zip(d.inv_w).enumerate() {
         if *s != Bound::Free {
             continue;
         }
+        let (a0, col) = banded(d, i, col);
         for (k, &ck) in col.iter().enumerate() {
             let a = ck * inv;
-            let mk = &mut m[k * n_c + k..(k + 1) * n_c];
+            let row = a0 + k;
+            let mk = &mut m[row * n_c + row..row * n_c + a0 + col.len()];
             for (mj, &cj) in mk.iter_mut().zip(&col[k..]) {
                 *mj += a * cj;
             }
@@ -189,6 +218,8 @@ fn newton_dynamic(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
 pub(crate) struct Capped<'a> {
     /// R, n_coord × n_muscle column-major (m).
     pub r: &'a [f64],
+    /// R's nonzero band of each muscle, as [`BoxQpData::band`].
+    pub band: &'a [(u32, u32)],
     /// ΔFᵢ = F_maxᵢ − F_minᵢ (N).
     pub range: &'a [f64],
     /// The muscles' weights wᵢ = 1/ΔFᵢ² in the objective [1/N²].
@@ -276,7 +307,8 @@ fn capped_dynamic(
         if is_capped(state[i], force[i], c.hi[i], mu) {
             slope -= mu * dr;
             curvature += c.w[i] * dr * dr;
-            for (vj, a) in v.iter_mut().zip(col) {
+            let (a, b) = c.band[i];
+            for (vj, a) in v[a as usize..].iter_mut().zip(&col[a as usize..b as usize]) {
                 *vj += a * dr;
             }
         }
@@ -374,9 +406,15 @@ fn fixed_rhs_fixed<const N: usize>(d: &BoxQpData, state: &[Bound], force: &[f64]
 
 fn fixed_rhs_dynamic(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
     rhs.copy_from_slice(d.tau);
-    for ((col, s), &f) in d.r.chunks_exact(d.tau.len()).zip(state).zip(force) {
+    for (i, ((col, s), &f)) in
+        d.r.chunks_exact(d.tau.len())
+            .zip(state)
+            .zip(force)
+            .enumerate()
+    {
         if *s != Bound::Free {
-            for (r, a) in rhs.iter_mut().zip(col) {
+            let (a0, col) = banded(d, i, col);
+            for (r, a) in rhs[a0..].iter_mut().zip(col) {
                 *r -= a * f;
             }
         }
@@ -409,10 +447,12 @@ fn free_torque_fixed<const N: usize>(
 
 fn free_torque_dynamic(d: &BoxQpData, state: &[Bound], lambda: &[f64], out: &mut [f64]) {
     out.fill(0.0);
-    for ((col, s), &inv) in d.r.chunks_exact(d.tau.len()).zip(state).zip(d.inv_w) {
+    let columns = d.r.chunks_exact(d.tau.len()).zip(state).zip(d.inv_w);
+    for (i, ((col, s), &inv)) in columns.enumerate() {
         if *s == Bound::Free {
-            let f = col.iter().zip(lambda).map(|(a, l)| a * l).sum::<f64>() * inv;
-            for (o, a) in out.iter_mut().zip(col) {
+            let (a0, col) = banded(d, i, col);
+            let f = dot(col, &lambda[a0..]) * inv;
+            for (o, a) in out[a0..].iter_mut().zip(col) {
                 *o += a * f;
             }
         }
@@ -469,7 +509,8 @@ fn answer_dynamic(
     reserve.copy_from_slice(d.tau);
     let mut outside = 0.0f64;
     for (i, col) in d.r.chunks_exact(d.tau.len()).enumerate() {
-        let ui: f64 = col.iter().zip(lambda).map(|(a, l)| a * l).sum();
+        let (a0, col) = banded(d, i, col);
+        let ui = dot(col, &lambda[a0..]);
         u[i] = ui;
         if state[i] == Bound::Free {
             let x = ui * d.inv_w[i];
@@ -477,9 +518,151 @@ fn answer_dynamic(
             force[i] = x.clamp(d.lo[i], d.hi[i]);
         }
         let f = force[i];
-        for (r, a) in reserve.iter_mut().zip(col) {
+        for (r, a) in reserve[a0..].iter_mut().zip(col) {
             *r -= a * f;
         }
     }
     outside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 24-row problem whose columns are zero outside random bands, as the neck's are.
+    struct Banded {
+        r: Vec<f64>,
+        tau: Vec<f64>,
+        w: Vec<f64>,
+        inv_w: Vec<f64>,
+        lo: Vec<f64>,
+        hi: Vec<f64>,
+        lambda: Vec<f64>,
+    }
+
+    const N_C: usize = 24;
+    const N_M: usize = 40;
+
+    fn banded_problem() -> Banded {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut r = vec![0.0; N_C * N_M];
+        for col in r.chunks_exact_mut(N_C) {
+            let a = (next() * N_C as f64) as usize;
+            let b = a + 1 + (next() * (N_C - a) as f64) as usize;
+            for x in &mut col[a..b.min(N_C)] {
+                *x = 0.05 * (next() - 0.5);
+            }
+        }
+        let w: Vec<f64> = (0..N_M).map(|_| 1e-4 * (0.5 + next())).collect();
+        let lo: Vec<f64> = (0..N_M).map(|_| 10.0 * next()).collect();
+        Banded {
+            r,
+            tau: (0..N_C).map(|_| 20.0 * (next() - 0.5)).collect(),
+            inv_w: w.iter().map(|w| 1.0 / w).collect(),
+            w,
+            hi: lo.iter().map(|l| l + 200.0 * next()).collect(),
+            lo,
+            lambda: (0..N_C).map(|_| 0.2 * (next() - 0.5)).collect(),
+        }
+    }
+
+    fn data<'a>(p: &'a Banded, band: &'a [(u32, u32)]) -> BoxQpData<'a> {
+        BoxQpData {
+            r: &p.r,
+            band,
+            tau: &p.tau,
+            w: &p.w,
+            inv_w: &p.inv_w,
+            lo: &p.lo,
+            hi: &p.hi,
+            w_res: 1e6,
+        }
+    }
+
+    fn bits(x: &[f64]) -> Vec<u64> {
+        x.iter().map(|v| v.to_bits()).collect()
+    }
+
+    #[test]
+    fn bands_bound_the_nonzeros() {
+        let p = banded_problem();
+        let mut band = vec![(0, 0); N_M];
+        nonzero_bands(&p.r, N_C, &mut band);
+        for (col, &(a, b)) in p.r.chunks_exact(N_C).zip(&band) {
+            let (a, b) = (a as usize, b as usize);
+            assert!(col[..a].iter().chain(&col[b..]).all(|&x| x == 0.0));
+            assert!(col[a] != 0.0 && col[b - 1] != 0.0);
+        }
+    }
+
+    /// Every run-time-size kernel gives the same bits over the bands as over whole columns.
+    #[test]
+    fn banded_kernels_match_whole_columns_bit_for_bit() {
+        let p = banded_problem();
+        let full = vec![(0, N_C as u32); N_M];
+        let mut band = vec![(0, 0); N_M];
+        nonzero_bands(&p.r, N_C, &mut band);
+        let run = |band: &[(u32, u32)]| {
+            let d = data(&p, band);
+            let (mut u, mut force, mut grad) = (vec![0.0; N_M], vec![0.0; N_M], vec![0.0; N_C]);
+            let mut state = vec![Bound::Free; N_M];
+            let out = DualOut {
+                u: &mut u,
+                force: &mut force,
+                state: &mut state,
+                grad: &mut grad,
+            };
+            let v = evaluate_dual(&d, &p.lambda, out);
+            let mut m = vec![0.0; N_C * N_C];
+            newton_matrix(&mut m, &d, &state);
+            let mut rhs = vec![0.0; N_C];
+            fixed_rhs(&d, &state, &force, &mut rhs);
+            let mut torque = vec![0.0; N_C];
+            free_torque(&d, &state, &p.lambda, &mut torque);
+            let (mut u2, mut force2, mut reserve) = (vec![0.0; N_M], force.clone(), vec![0.0; N_C]);
+            let outside = answer(&d, &state, &p.lambda, &mut u2, &mut force2, &mut reserve);
+            let range: Vec<f64> = p.hi.iter().zip(&p.lo).map(|(h, l)| h - l).collect();
+            let mut v_capped = vec![0.0; N_C];
+            let c = Capped {
+                r: &p.r,
+                band,
+                range: &range,
+                w: &p.w,
+                hi: &p.hi,
+                kappa: 1e3,
+            };
+            let (slope, curvature, effort) = capped_terms(&c, &u, &state, &force, &mut v_capped);
+            let scalars = [v.dual, v.grad_norm, outside, slope, curvature, effort];
+            (
+                state,
+                [
+                    u,
+                    force,
+                    grad,
+                    m,
+                    rhs,
+                    torque,
+                    u2,
+                    force2,
+                    reserve,
+                    v_capped,
+                    scalars.to_vec(),
+                ]
+                .map(|x| bits(&x)),
+            )
+        };
+        let (state_full, values_full) = run(&full);
+        let (state_band, values_band) = run(&band);
+        for s in [Bound::Lower, Bound::Free, Bound::Upper] {
+            assert!(state_full.contains(&s), "no {s:?} force: {state_full:?}");
+        }
+        assert_eq!(state_full, state_band);
+        assert_eq!(values_full, values_band);
+    }
 }
