@@ -18,8 +18,14 @@
 //!   d3 = −0.374; the supplement's d1 = −0.318, d4 = 0.886 are rounded, and OpenSim re-solves them
 //!   so the curve passes exactly through (−1, 0) and (0, 1): the values below.
 //!
+//! The exponentials and the logarithm are [`super::elementary`]'s, within a few ulps of libm's
+//! and vectorisable: [`super::hill::compute_bounds_in_passes`] evaluates them over all muscles
+//! at once, with the same bits as these functions.
+//!
 //! `l̃` is fibre length over optimal fibre length, `ṽ` fibre lengthening speed over
 //! (maximum contraction velocity × optimal fibre length); lengthening is positive.
+
+use super::elementary::{exp, ln};
 
 /// Active force–length constants (b1, b2, b3, b4) of the three Gaussian-like terms.
 const ACTIVE_FL: [[f64; 4]; 3] = [
@@ -57,11 +63,20 @@ const D3: f64 = -0.374;
 /// Force–velocity constant d4 (1).
 const D4: f64 = 0.8825327733249912;
 
-/// One Gaussian-like term b1·exp(−½ (x − b2)² / (b3 + b4 x)²) and its derivative in x.
-fn gaussian_like(x: f64, [b1, b2, b3, b4]: [f64; 4]) -> (f64, f64) {
+/// The exponent −½ (x − b2)² / (b3 + b4 x)² of one Gaussian-like term.
+#[inline(always)]
+fn gaussian_exponent(x: f64, [_, b2, b3, b4]: [f64; 4]) -> f64 {
     let s = b3 + b4 * x;
     let d = x - b2;
-    let y = b1 * (-0.5 * d * d / (s * s)).exp();
+    -0.5 * d * d / (s * s)
+}
+
+/// One Gaussian-like term b1·exp(−½ (x − b2)² / (b3 + b4 x)²) and its derivative in x.
+fn gaussian_like(x: f64, b: [f64; 4]) -> (f64, f64) {
+    let [b1, b2, b3, b4] = b;
+    let s = b3 + b4 * x;
+    let d = x - b2;
+    let y = b1 * exp(gaussian_exponent(x, b));
     // d/dx of the exponent −½ d²/s² is −d/s² + d² b4/s³.
     let dy = y * (-d / (s * s) + d * d * b4 / (s * s * s));
     (y, dy)
@@ -80,6 +95,20 @@ pub fn active_force_length_with_derivative(l: f64) -> (f64, f64) {
     })
 }
 
+/// The three exponents of f_L(l̃), for evaluating their exponentials over many muscles at once
+/// ([`active_force_length_from_exponentials`]).
+#[inline(always)]
+pub(crate) fn active_force_length_exponents(l: f64) -> [f64; 3] {
+    ACTIVE_FL.map(|b| gaussian_exponent(l, b))
+}
+
+/// f_L (1) from the exponentials of [`active_force_length_exponents`]: the same bits as
+/// [`active_force_length`].
+#[inline(always)]
+pub(crate) fn active_force_length_from_exponentials(e: [f64; 3]) -> f64 {
+    (0..3).fold(0.0, |y, i| y + ACTIVE_FL[i][0] * e[i])
+}
+
 /// Passive force–length multiplier f_PE(l̃) (1) at normalized fibre length `l` (1).
 pub fn passive_force_length(l: f64) -> f64 {
     passive_force_length_with_derivative(l).0
@@ -88,10 +117,33 @@ pub fn passive_force_length(l: f64) -> f64 {
 /// f_PE(l̃) (1) and its derivative df_PE/dl̃ (1).
 pub fn passive_force_length_with_derivative(l: f64) -> (f64, f64) {
     let k = PASSIVE_SHAPE / PASSIVE_STRAIN_AT_ONE_NORM_FORCE;
-    let offset = (k * (MIN_NORM_FIBER_LENGTH - 1.0)).exp();
-    let denom = PASSIVE_SHAPE.exp() - offset;
-    let e = (k * (l - 1.0)).exp();
+    let (offset, denom) = passive_constants();
+    let e = exp(passive_exponent(l));
     ((e - offset) / denom, k * e / denom)
+}
+
+/// The curve's offset exp(kPE (l̃_min − 1)/e0) and denominator exp(kPE) − offset, from constants
+/// (evaluated by the compiler).
+#[inline(always)]
+fn passive_constants() -> (f64, f64) {
+    let k = PASSIVE_SHAPE / PASSIVE_STRAIN_AT_ONE_NORM_FORCE;
+    let offset = (k * (MIN_NORM_FIBER_LENGTH - 1.0)).exp();
+    (offset, PASSIVE_SHAPE.exp() - offset)
+}
+
+/// The exponent kPE (l̃ − 1)/e0 of f_PE(l̃).
+#[inline(always)]
+pub(crate) fn passive_exponent(l: f64) -> f64 {
+    let k = PASSIVE_SHAPE / PASSIVE_STRAIN_AT_ONE_NORM_FORCE;
+    k * (l - 1.0)
+}
+
+/// f_PE (1) from the exponential of [`passive_exponent`]: the same bits as
+/// [`passive_force_length`].
+#[inline(always)]
+pub(crate) fn passive_force_length_from_exponential(e: f64) -> f64 {
+    let (offset, denom) = passive_constants();
+    (e - offset) / denom
 }
 
 /// Force–velocity multiplier f_V(ṽ) (1) at normalized fibre velocity `v` (1) (lengthening > 0).
@@ -104,20 +156,47 @@ pub fn force_velocity_with_derivative(v: f64) -> (f64, f64) {
     let z = D2 * v + D3;
     let root = (z * z + 1.0).sqrt();
     // ln(z + √(z²+1)) = asinh(z); its derivative is 1/√(z²+1).
-    (D1 * asinh_with_root(z, root) + D4, D1 * D2 / root)
+    let asinh = asinh_from_log(z, ln(asinh_log_argument(z, root)));
+    (D1 * asinh + D4, D1 * D2 / root)
+}
+
+/// The argument of the one logarithm of f_V(ṽ), for evaluating the logarithms of many muscles at
+/// once ([`force_velocity_from_logarithm`]).
+#[inline(always)]
+pub(crate) fn force_velocity_log_argument(v: f64) -> f64 {
+    let z = D2 * v + D3;
+    asinh_log_argument(z, (z * z + 1.0).sqrt())
+}
+
+/// f_V(ṽ) (1) from the logarithm of [`force_velocity_log_argument`]: the same bits as
+/// [`force_velocity`].
+#[inline(always)]
+pub(crate) fn force_velocity_from_logarithm(v: f64, log: f64) -> f64 {
+    D1 * asinh_from_log(D2 * v + D3, log) + D4
 }
 
 /// asinh(z) = sign(z)·ln(|z| + √(z²+1)) given `root` = √(z²+1): one logarithm, where
 /// `f64::asinh` costs a `hypot` and a `ln_1p` (three times the instructions). The odd form
 /// avoids the cancellation of z + √(z²+1) for z < 0. Near z = 0 the error is ~1e-16 absolute
-/// rather than relative, which f_V = d1·asinh + d4 (≈ 0.88 there) does not see.
-fn asinh_with_root(z: f64, root: f64) -> f64 {
+/// rather than relative, which f_V = d1·asinh + d4 (≈ 0.88 there) does not see. This is the
+/// logarithm's argument; [`asinh_from_log`] finishes.
+#[inline(always)]
+fn asinh_log_argument(z: f64, root: f64) -> f64 {
     let a = z.abs();
-    if a > 1e150 {
-        // z² overflows: asinh |z| = ln 2|z| to double precision.
-        return (a.ln() + std::f64::consts::LN_2).copysign(z);
-    }
-    (a + root).ln().copysign(z)
+    // z² overflows beyond 1e154: asinh |z| = ln 2|z| to double precision there.
+    if a > 1e150 { a } else { a + root }
+}
+
+/// asinh(z) from the logarithm of [`asinh_log_argument`].
+#[inline(always)]
+fn asinh_from_log(z: f64, log: f64) -> f64 {
+    let big = z.abs() > 1e150;
+    (if big {
+        log + std::f64::consts::LN_2
+    } else {
+        log
+    })
+    .copysign(z)
 }
 
 /// Normalized fibre velocity ṽ (1) at which f_V(ṽ) = `f` (1): the inverse of [`force_velocity`].

@@ -15,7 +15,7 @@
 
 use thiserror::Error;
 
-use super::curves;
+use super::{curves, elementary};
 use crate::model::Muscle;
 
 /// What is wrong with a muscle's parameters or state, naming the muscle.
@@ -284,15 +284,19 @@ impl HillMuscle {
 #[derive(Debug, Clone, Default)]
 pub struct BoundsScratch {
     kin: Vec<FibreKinematics>,
+    /// Per muscle, f_L's three exponents and f_PE's, then their exponentials.
+    exponentials: Vec<[f64; 4]>,
+    /// Per muscle, the argument of f_V's logarithm, then the logarithm.
+    logarithms: Vec<f64>,
     curves: Vec<[f64; 3]>,
 }
 
-/// [`compute_bounds`] curve by curve over all muscles: the fibre states first, then each curve
-/// for every muscle, then the bounds. Each pass is a loop of independent exp/ln calls, which the
-/// processor overlaps across muscles; one muscle after another leaves its divisions and library
-/// calls waiting on each other. The same arithmetic per muscle as [`HillMuscle::bounds`], so the
-/// same bits, and the same first error. Allocates only when `scratch` is first sized, or when it
-/// fails.
+/// [`compute_bounds`] in passes over all muscles: the fibre states first, then the curves'
+/// exponents and logarithm arguments, then every exponential (four per muscle) in one loop and
+/// every logarithm in another — branch-free loops the compiler vectorises
+/// ([`super::elementary`]) — then the curves and the bounds. The same arithmetic per muscle as
+/// [`HillMuscle::bounds`], so the same bits, and the same first error. Allocates only when
+/// `scratch` is first sized, or when it fails.
 pub fn compute_bounds_in_passes(
     muscles: &[HillMuscle],
     l_mt: &[f64],
@@ -311,6 +315,8 @@ pub fn compute_bounds_in_passes(
         cos_pennation: 1.0,
     };
     scratch.kin.resize(n, rest);
+    scratch.exponentials.resize(n, [0.0; 4]);
+    scratch.logarithms.resize(n, 0.0);
     scratch.curves.resize(n, [0.0; 3]);
     for (i, h) in muscles.iter().enumerate() {
         scratch.kin[i] = h.fibre_kinematics(l_mt[i], v_mt[i])?;
@@ -318,14 +324,27 @@ pub fn compute_bounds_in_passes(
             return Err(h.state_error("fatigue capacity", capacity[i]));
         }
     }
-    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
-        c[0] = curves::active_force_length(k.norm_length);
+    for ((e, g), k) in scratch
+        .exponentials
+        .iter_mut()
+        .zip(scratch.logarithms.iter_mut())
+        .zip(scratch.kin.iter())
+    {
+        let [a, b, c] = curves::active_force_length_exponents(k.norm_length);
+        *e = [a, b, c, curves::passive_exponent(k.norm_length)];
+        *g = curves::force_velocity_log_argument(k.norm_velocity);
     }
-    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
-        c[1] = curves::force_velocity(k.norm_velocity).max(0.0);
+    for x in scratch.exponentials.as_flattened_mut() {
+        *x = elementary::exp(*x);
     }
-    for (c, k) in scratch.curves.iter_mut().zip(scratch.kin.iter()) {
-        c[2] = curves::passive_force_length(k.norm_length).max(0.0);
+    for x in scratch.logarithms.iter_mut() {
+        *x = elementary::ln(*x);
+    }
+    let values = scratch.exponentials.iter().zip(&scratch.logarithms);
+    for ((c, k), (&[a, b, e, p], &g)) in scratch.curves.iter_mut().zip(&scratch.kin).zip(values) {
+        c[0] = curves::active_force_length_from_exponentials([a, b, e]);
+        c[1] = curves::force_velocity_from_logarithm(k.norm_velocity, g).max(0.0);
+        c[2] = curves::passive_force_length_from_exponential(p).max(0.0);
     }
     for (i, o) in out.iter_mut().enumerate() {
         *o = muscles[i].assemble(&scratch.kin[i], scratch.curves[i], capacity[i]);
