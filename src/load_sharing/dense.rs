@@ -18,8 +18,9 @@ pub(crate) fn cholesky_solve_in_place(l: &[f64], n: usize, b: &mut [f64]) {
     by_size!(n, solve_fixed, solve_dynamic, (l, n, b))
 }
 
-/// Calls `$f::<N>` for N = n when 1 ≤ n ≤ 12 (the sizes the load-sharing kernels unroll), else
-/// `$dynamic`.
+/// Calls `$f::<N>` for N = n when 1 ≤ n ≤ 12 (the sizes the load-sharing kernels unroll) or
+/// n = 24 (the neck's rotations all independent: fixed loop bounds save a quarter of the
+/// factorization's instructions there), else `$dynamic`.
 macro_rules! by_size {
     ($n:expr, $f:ident, $dynamic:ident, ($($arg:expr),*)) => {
         match $n {
@@ -35,6 +36,7 @@ macro_rules! by_size {
             10 => $f::<10>($($arg),*),
             11 => $f::<11>($($arg),*),
             12 => $f::<12>($($arg),*),
+            24 => $f::<24>($($arg),*),
             _ => $dynamic($($arg),*),
         }
     };
