@@ -55,8 +55,8 @@ fn factor_fixed<const N: usize>(a: &mut [f64], _n: usize) -> bool {
         }
         let d = d.sqrt();
         cols[k][k] = d;
-        for i in k + 1..N {
-            cols[k][i] /= d;
+        for l in &mut cols[k][k + 1..] {
+            *l /= d;
         }
         let col = cols[k];
         for j in k + 1..N {

@@ -22,9 +22,9 @@ use std::f64::consts::{LOG2_E, SQRT_2};
 const ROUND_SHIFT: f64 = 6_755_399_441_055_744.0;
 /// ln 2 split so that k·LN2_HI is exact for |k| < 2²¹ (its low 21 bits are zero) (fdlibm's
 /// constants).
-const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
 /// ln 2 − LN2_HI.
-const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// Largest argument exp evaluates; above it the result is +∞.
 const EXP_MAX: f64 = 709.0;
 /// Smallest argument exp evaluates; below it the result is 0.
