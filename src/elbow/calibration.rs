@@ -176,11 +176,10 @@ pub use fit::{GroupBFit, fit_group_b, predict_split};
 
 #[cfg(feature = "tools")]
 mod fit {
-    use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
-    use argmin::solver::neldermead::NelderMead;
+    use argmin::core::{CostFunction, Error as ArgminError};
 
     use super::ElbowError;
-    use crate::fatigue::calibration::{MvcSeries, Phase};
+    use crate::fatigue::calibration::{MvcSeries, Phase, restarted_nelder_mead};
     use crate::fatigue::{FatigueError, FatigueModel, FibreSplit, MuscleFatigue, ThreeCcr};
 
     /// The force (fraction of fresh MVC) of a fibre-split muscle at every sample of `series`,
@@ -251,7 +250,7 @@ mod fit {
     pub fn fit_group_b(initial: &FibreSplit, series: &MvcSeries) -> Result<GroupBFit, ElbowError> {
         initial.validate()?;
         let g: ThreeCcr = initial.group_b;
-        let mut theta = vec![
+        let theta = vec![
             g.base.fatigue_rate.max(1e-6).ln(),
             (g.rest_multiplier - 1.0).max(1e-3).ln(),
         ];
@@ -260,42 +259,12 @@ mod fit {
             base: *initial,
         };
         let calib = |e: ArgminError| ElbowError::Fatigue(FatigueError::Calibration(e.to_string()));
-        let mut best = problem.cost(&theta).map_err(calib)?;
-        for run in 0..8 {
-            let step = if run == 0 { 0.7 } else { 0.3 };
-            let mut simplex = vec![theta.clone()];
-            for k in 0..theta.len() {
-                let mut v = theta.clone();
-                v[k] += step;
-                simplex.push(v);
-            }
-            let solver = NelderMead::new(simplex)
-                .with_sd_tolerance((1e-10 * best).max(1e-20))
-                .map_err(calib)?;
-            let result = Executor::new(
-                Problem {
-                    series,
-                    base: *initial,
-                },
-                solver,
-            )
-            .configure(|s| s.max_iters(2000))
-            .run()
-            .map_err(calib)?;
-            let state = result.state();
-            let c = state.get_best_cost();
-            let Some(p) = state.get_best_param() else {
-                break;
-            };
-            let improved = c < best * (1.0 - 1e-9);
-            if c <= best {
-                best = c;
-                theta = p.clone();
-            }
-            if !improved {
-                break;
-            }
-        }
+        let best = problem.cost(&theta).map_err(calib)?;
+        let make = || Problem {
+            series,
+            base: *initial,
+        };
+        let (theta, _, _) = restarted_nelder_mead(make, theta, best, 2000).map_err(calib)?;
         let split = problem.split(&theta);
         let n = series.residual_count() as f64;
         Ok(GroupBFit {

@@ -179,6 +179,51 @@ pub struct Calibration {
     pub iterations: u64,
 }
 
+/// Minimises the cost of `problem()` from `theta` (whose cost is `cost`) with argmin's
+/// Nelder–Mead simplex, restarted from the best point with a fresh simplex (steps of 0.7 in
+/// every parameter, then 0.3) until a run improves the cost by less than 1e-9 relative, at most
+/// 8 runs of at most `max_iterations` each: Nelder–Mead can stall on a collapsed simplex. Returns
+/// the best parameters, their cost and the iterations used.
+pub fn restarted_nelder_mead<P>(
+    problem: impl Fn() -> P,
+    mut theta: Vec<f64>,
+    mut best: f64,
+    max_iterations: u64,
+) -> Result<(Vec<f64>, f64, u64), ArgminError>
+where
+    P: CostFunction<Param = Vec<f64>, Output = f64>,
+{
+    let mut iterations = 0;
+    for run in 0..8 {
+        let step = if run == 0 { 0.7 } else { 0.3 };
+        let mut simplex = vec![theta.clone()];
+        for k in 0..theta.len() {
+            let mut v = theta.clone();
+            v[k] += step;
+            simplex.push(v);
+        }
+        let solver = NelderMead::new(simplex).with_sd_tolerance((1e-10 * best).max(1e-20))?;
+        let result = Executor::new(problem(), solver)
+            .configure(|s| s.max_iters(max_iterations))
+            .run()?;
+        let state = result.state();
+        iterations += state.get_iter();
+        let cost = state.get_best_cost();
+        let Some(p) = state.get_best_param() else {
+            break;
+        };
+        let improved = cost < best * (1.0 - 1e-9);
+        if cost <= best {
+            best = cost;
+            theta = p.clone();
+        }
+        if !improved {
+            break;
+        }
+    }
+    Ok((theta, best, iterations))
+}
+
 /// The cost over the unconstrained parameters θ = (ln F, ln R[, ln(r − 1)]).
 struct Problem<'a> {
     series: &'a MvcSeries,
@@ -251,49 +296,20 @@ pub fn calibrate(
     if options.fit_rest_multiplier {
         theta.push((init.rest_multiplier - 1.0).ln());
     }
-    let mut best = problem
+    let best = problem
         .cost(&theta)
         .map_err(|e| FatigueError::Calibration(e.to_string()))?;
-    let mut iterations = 0;
-    // Restart from the best point with a fresh simplex until a run no longer improves it
-    // (Nelder–Mead can stall on a collapsed simplex).
-    for run in 0..8 {
-        let step = if run == 0 { 0.7 } else { 0.3 };
-        let mut simplex = vec![theta.clone()];
-        for k in 0..theta.len() {
-            let mut v = theta.clone();
-            v[k] += step;
-            simplex.push(v);
-        }
-        let solver = NelderMead::new(simplex)
-            .with_sd_tolerance((1e-10 * best).max(1e-20))
-            .map_err(|e| FatigueError::Calibration(e.to_string()))?;
-        let result = Executor::new(
-            Problem {
-                series,
-                base: init,
-                fit_r: options.fit_rest_multiplier,
-            },
-            solver,
-        )
-        .configure(|s| s.max_iters(options.max_iterations))
-        .run()
-        .map_err(|e| FatigueError::Calibration(e.to_string()))?;
-        let state = result.state();
-        iterations += state.get_iter();
-        let cost = state.get_best_cost();
-        let Some(p) = state.get_best_param() else {
-            break;
-        };
-        let improved = cost < best * (1.0 - 1e-9);
-        if cost <= best {
-            best = cost;
-            theta = p.clone();
-        }
-        if !improved {
-            break;
-        }
-    }
+    let (theta, _, iterations) = restarted_nelder_mead(
+        || Problem {
+            series,
+            base: init,
+            fit_r: options.fit_rest_multiplier,
+        },
+        theta,
+        best,
+        options.max_iterations,
+    )
+    .map_err(|e| FatigueError::Calibration(e.to_string()))?;
     let model = problem.model(&theta);
     let n = series.residual_count();
     Ok(Calibration {
