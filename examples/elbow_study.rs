@@ -7,7 +7,7 @@
 //!   printed);
 //! * `fig7_static_hold.png` (available maximum elbow moment of the three models and the required
 //!   moment), `fig7_forces.png` (7M and 14M flexor forces during the hold),
-//!   `fig9_session_mvc.png` (available maximum elbow moment over the session),
+//!   `fig9_session_mvc.png` (available maximum elbow moment at 50° in the rests and MVCs),
 //!   `fig11_biclong_groups.png` (14M BIClong groups A and B in the last set),
 //!   `fig12_biclong_compartments.png` (7M BIClong MA, MR, MF over the session);
 //! * the runs as CSV: `static_hold_{2M,7M,14M}.csv`, `session_{2M,7M,14M}.csv` (every 0.1 s).
@@ -372,9 +372,20 @@ fn main() -> Out {
     save(&out, "table3_first_peak.md", &t3)?;
 
     let time: Vec<f64> = sessions[0].2.samples.iter().map(|s| s.time).collect();
+    // The available moment at the isometric 50° of the rests and MVC pulls, as the paper's
+    // Fig. 9 tracks the MVC: during a curl it follows the angle and the speed instead (down to
+    // a few N·m at the top of a curl), which hides the fatigue and recovery.
     let avail: Vec<Vec<f64>> = sessions
         .iter()
-        .map(|s| s.2.samples.iter().map(|x| x.available).collect())
+        .map(|s| {
+            s.2.samples
+                .iter()
+                .map(|x| match x.phase {
+                    aviator_neck::elbow::SessionPhase::Curl => f64::NAN,
+                    _ => x.available,
+                })
+                .collect()
+        })
         .collect();
     let lines: Vec<Line> = sessions
         .iter()
@@ -386,7 +397,7 @@ fn main() -> Out {
         .collect();
     plot_lines(
         &out.join("fig9_session_mvc.png"),
-        "Training session: available maximum elbow flexion moment (cf. Fig. 9)",
+        "Training session: available maximum elbow flexion moment at 50°, curls left out (cf. Fig. 9)",
         "elbow moment [N·m]",
         &time,
         &lines,
