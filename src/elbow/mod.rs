@@ -11,6 +11,8 @@
 //! * [`SyntheticSubject`]: the subject of `data/subjects/michaud2023-synthetic/`;
 //! * [`static_hold`]: the hold, step by step, until the available maximum elbow moment falls
 //!   below the required one;
+//! * [`ElbowStepper`]: the elbow one instant at a time, load and angle set by the caller (the
+//!   ElbowFatigue FMU);
 //! * [`training_session`]: 3 cycles × 3 sets × 10 curls with rests and MVCs.
 //!
 //! See docs/elbow.md for the choices and the measured results.
@@ -22,6 +24,7 @@ mod error;
 mod model;
 mod session;
 mod static_hold;
+mod stepper;
 #[cfg(feature = "tools")]
 mod study;
 mod subject;
@@ -36,6 +39,10 @@ pub use session::{
 };
 pub use static_hold::{
     HoldRun, HoldSample, HoldSettings, available_moment, fatigue_rate, static_hold,
+};
+pub use stepper::{
+    ElbowInstant, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B, MICHAUD_2023_K1_K2,
+    michaud2023_model,
 };
 #[cfg(feature = "tools")]
 pub use study::{CalibratedModels, calibrate_models, mvc0_series};
