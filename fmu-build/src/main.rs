@@ -10,6 +10,9 @@
 //! serves every model and picks one by the GUID at fmi2Instantiate) renamed to
 //! binaries/linux64/GProfileSource.so, with its own modelDescription and no resources.
 //!
+//! `--model elbow` writes `target/fmu/ElbowFatigue.fmu`: the same library as
+//! binaries/linux64/ElbowFatigue.so, with resources/MOBL_ARMS_41.osim and its licence.
+//!
 //! `cargo run -p fmu-build -- --write-model-description` regenerates the committed
 //! `modelDescription/<modelIdentifier>.xml` of the chosen model instead (the test
 //! `fmi_model_description` fails while a committed copy differs from what the code generates).
@@ -22,6 +25,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+use aviator_neck::fmi::elbow::{ElbowData, ElbowFatigue};
 use aviator_neck::fmi::g_profile_source::GProfileSource;
 use aviator_neck::fmi::neck::AviatorNeck;
 use aviator_neck::fmi::{Description, FmuModel, resources};
@@ -36,6 +40,8 @@ enum ModelChoice {
     AviatorNeck,
     /// GProfileSource: a +Gz profile as AviatorNeck's load_factor inputs.
     GProfile,
+    /// ElbowFatigue: the fatigable elbow of Michaud et al. 2023 (MoBL-ARMS 41).
+    Elbow,
 }
 
 #[derive(Debug, Parser)]
@@ -289,6 +295,37 @@ fn run_g_profile(root: &Path, args: &Args) -> Result<(), BuildError> {
     package(root, args, description, Vec::new())
 }
 
+fn run_elbow(root: &Path, args: &Args) -> Result<(), BuildError> {
+    if args.osim.is_some() || args.license.is_some() {
+        return Err(BuildError::Data(
+            "--osim and --license apply to --model aviator-neck only".into(),
+        ));
+    }
+    let mobl = PackagedModel::MoblArms41;
+    let (osim, license) = (mobl.osim(), mobl.license());
+    for f in [&osim, &license] {
+        if !f.is_file() {
+            return Err(BuildError::Data(format!("{} does not exist", f.display())));
+        }
+    }
+    let data = ElbowData::read(&osim).map_err(|e| BuildError::Describe(e.to_string()))?;
+    let description =
+        Description::<ElbowFatigue>::of(&data).map_err(|e| BuildError::Describe(e.to_string()))?;
+    let files = vec![
+        (
+            format!("resources/{}", mobl.osim_name()),
+            read(&osim)?,
+            0o644,
+        ),
+        (
+            format!("resources/{}", mobl.license_name()),
+            read(&license)?,
+            0o644,
+        ),
+    ];
+    package(root, args, description, files)
+}
+
 /// The FMUs an SSD names: every `source="resources/<file>.fmu"` attribute, each once.
 fn ssd_fmu_sources(ssd: &str) -> Vec<String> {
     let mut found = Vec::new();
@@ -373,6 +410,7 @@ fn run(args: &Args) -> Result<(), BuildError> {
     match args.model {
         ModelChoice::AviatorNeck => run_neck(&root, args),
         ModelChoice::GProfile => run_g_profile(&root, args),
+        ModelChoice::Elbow => run_elbow(&root, args),
     }
 }
 

@@ -9,7 +9,7 @@ use super::error::ElbowError;
 use super::static_hold::available_moment;
 use crate::dynamics::{BaseMotion, DynamicsWorkspace, forward_kinematics_positions, rnea};
 use crate::model::Model;
-use crate::model::elbow::{ArmPosture, ELBOW_FLEXION, mobl_elbow};
+use crate::model::elbow::{ArmPosture, ELBOW_FLEXION, mobl_elbow, mobl_elbow_from};
 use crate::muscle::hill::HillMuscle;
 use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::spatial::SpatialForce;
@@ -39,7 +39,10 @@ fn check_angle(angle: f64) -> Result<(), ElbowError> {
 }
 
 fn posed_mobl(posture: &ArmPosture) -> Result<Model, ElbowError> {
-    let (mut model, _report) = mobl_elbow()?;
+    pose(mobl_elbow()?.0, posture)
+}
+
+fn pose(mut model: Model, posture: &ArmPosture) -> Result<Model, ElbowError> {
     posture
         .apply(&mut model)
         .map_err(|name| ElbowError::Missing {
@@ -115,6 +118,11 @@ impl ElbowArm {
     /// The MoBL-ARMS 41 seven-muscle elbow at `posture`.
     pub fn mobl(posture: &ArmPosture) -> Result<Self, ElbowError> {
         Self::from_model(posed_mobl(posture)?)
+    }
+
+    /// As [`ElbowArm::mobl`], from the MoBL-ARMS 41 file at `path`.
+    pub fn mobl_file(path: &std::path::Path, posture: &ArmPosture) -> Result<Self, ElbowError> {
+        Self::from_model(pose(mobl_elbow_from(path)?.0, posture)?)
     }
 
     /// `model` (with `elbow_flexion` and a `hand` body), its locked coordinates held at their

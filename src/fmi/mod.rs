@@ -19,6 +19,7 @@
 
 pub mod component;
 pub mod description;
+pub mod elbow;
 pub mod export;
 pub mod fmu_model;
 pub mod fmu_state;

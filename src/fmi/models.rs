@@ -8,6 +8,7 @@ use std::path::Path;
 use fmi_sys::fmi2::fmi2CallbackFunctions;
 
 use super::component::Component;
+use super::elbow::ElbowFatigue;
 use super::fmu_model::FmuModel;
 use super::g_profile_source::GProfileSource;
 use super::instance::Instance;
@@ -45,10 +46,12 @@ pub enum Refusal {
 /// An instance of `M` if the request's GUID is `M`'s, else why not.
 pub type Instantiator = fn(&Request) -> Result<Box<dyn Component>, Refusal>;
 
-/// Every served model: those that need no resources first (cheap to try), the neck (the
-/// default, whose reasons a host with a wrong GUID sees) last.
+/// Every served model: those that need no resources first (cheap to try), then the elbow (which
+/// looks for its own MoBL-ARMS 41 file only), the neck (the default, whose reasons a host with a
+/// wrong GUID sees) last.
 pub const MODELS: &[(&str, Instantiator)] = &[
     (GProfileSource::IDENTIFIER, instantiate::<GProfileSource>),
+    (ElbowFatigue::IDENTIFIER, instantiate::<ElbowFatigue>),
     (AviatorNeck::IDENTIFIER, instantiate::<AviatorNeck>),
 ];
 

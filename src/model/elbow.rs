@@ -62,11 +62,17 @@ impl ArmPosture {
 /// The 7M elbow from the packaged MoBL-ARMS 41, with what the reader left out; the other
 /// coordinates locked at the file's default pose.
 pub fn mobl_elbow() -> Result<(Model, ReadReport), OsimError> {
+    mobl_elbow_from(&PackagedModel::MoblArms41.osim())
+}
+
+/// As [`mobl_elbow`], from the MoBL-ARMS 41 file at `path` (the ElbowFatigue FMU reads its
+/// copy in `resources/`).
+pub fn mobl_elbow_from(path: &std::path::Path) -> Result<(Model, ReadReport), OsimError> {
     let options = ReadOptions {
         only_forces: Some(&ELBOW_MUSCLES),
         ..Default::default()
     };
-    let (mut model, report) = read_osim_file_with(&PackagedModel::MoblArms41.osim(), &options)?;
+    let (mut model, report) = read_osim_file_with(path, &options)?;
     for c in &mut model.coordinates {
         c.locked = c.name != ELBOW_FLEXION;
     }

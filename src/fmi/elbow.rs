@@ -1,0 +1,670 @@
+//! ElbowFatigue: the fatigable elbow of Michaud et al. 2023 ([`crate::elbow`]) served as an FMU.
+//! The engine is the core's [`ElbowStepper`] on the MoBL-ARMS 41 arm at the paper's posture,
+//! read from the FMU's `resources/` and tabulated over the elbow angle once at instantiate; this
+//! file is the variable table, the parameters and the state's numbers.
+//!
+//! The outputs are per muscle of the seven, so that 7M and 14M share one variable table: for
+//! 14M a muscle's force is the sum of its groups A and B, and its activation and compartments
+//! are the F0-weighted means φ·A + (1 − φ)·B (what the muscle as a whole shows, eq. 23). 2M is
+//! not served: its two lumped actuators are not the seven muscles.
+
+use std::path::Path;
+
+use super::description::{html_escape, variable_rows_html};
+use super::fmu_model::FmuModel;
+use super::resources::ResourceError;
+use super::variables::{Kind, TableError, Unit, VariableTable};
+use crate::elbow::{
+    ElbowArm, ElbowError, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B, ModelKind,
+    STATIC_HOLD_ANGLE_DEG, michaud2023_model,
+};
+use crate::fatigue::{MuscleFatigue, ThreeCcr};
+use crate::load_sharing::Criterion;
+use crate::model::elbow::ArmPosture;
+use crate::model::packaged::PackagedModel;
+use crate::sim::{InputRange, SimError};
+
+/// Path-table node spacing (deg): lengths within 1.4e-7 m of the path model (docs/elbow.md).
+pub const TABLE_STEP_DEG: f64 = 0.25;
+
+/// Largest elbow flexion the input accepts (rad) (MoBL-ARMS 41's range).
+pub const MAX_ANGLE: f64 = 2.269;
+
+/// Largest mass at the hand the input accepts (kg).
+pub const MAX_LOAD: f64 = 50.0;
+
+/// Which model (integer codes 1 = 7M, 2 = 14M; 0, 2M, is not served).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ElbowModelCode {
+    /// The seven MoBL-ARMS 41 muscles.
+    #[default]
+    Seven,
+    /// Each muscle split into fibre groups A and B (§2.6.2).
+    Fourteen,
+}
+
+/// The FMU's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameters {
+    /// 7M or 14M.
+    pub model: ElbowModelCode,
+    /// Load-sharing criterion; `None`: the paper's (Σ F² for 7M, eq. 24 for 14M).
+    pub criterion: Option<Criterion>,
+    /// 7M's fatigue rate F (1/s).
+    pub fatigue_rate: f64,
+    /// 7M's recovery rate R (1/s).
+    pub recovery_rate: f64,
+    /// 7M's rest multiplier r (1).
+    pub rest_multiplier: f64,
+    /// Internal step (s).
+    pub internal_step: f64,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        let (f, r, rm) = MICHAUD_2023_FATIGUE;
+        Parameters {
+            model: ElbowModelCode::Seven,
+            criterion: None,
+            fatigue_rate: f,
+            recovery_rate: r,
+            rest_multiplier: rm,
+            internal_step: 0.01,
+        }
+    }
+}
+
+/// What the host sets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Mass held at the hand's centre of mass (kg).
+    pub hand_load_mass: f64,
+    /// Elbow flexion to hold (rad).
+    pub angle_target: f64,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            hand_load_mass: 0.0,
+            angle_target: STATIC_HOLD_ANGLE_DEG.to_radians(),
+        }
+    }
+}
+
+/// The outputs as one flat buffer, offsets given by the table's rows: required, available and
+/// reserve moments, then force, activation, MA, MR, MF of each muscle, then `task_failed` (1, 0).
+pub type Outputs = Vec<f64>;
+
+/// Numbers per muscle in [`Outputs`].
+const PER_MUSCLE: usize = 5;
+/// Moments before the muscles in [`Outputs`].
+const MOMENTS: usize = 3;
+
+/// Time (s) and each actuator's [`MuscleFatigue::write_values`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    /// The FMU's time (s).
+    pub time: f64,
+    /// [`MuscleFatigue::N_VALUES`] numbers per actuator.
+    pub fatigue: Vec<f64>,
+}
+
+/// The arm read from resources, tabulated: what every instance starts from.
+#[derive(Debug, Clone)]
+pub struct ElbowData {
+    arm: ElbowArm,
+    names: Vec<String>,
+}
+
+impl ElbowData {
+    /// The MoBL-ARMS 41 elbow at the paper's posture from `osim`, tabulated.
+    pub fn read(osim: &Path) -> Result<Self, ElbowError> {
+        let mut arm = ElbowArm::mobl_file(osim, &ArmPosture::MICHAUD_2023)?;
+        arm.tabulate(TABLE_STEP_DEG)?;
+        let names = arm.model().muscles.iter().map(|m| m.name.clone()).collect();
+        Ok(ElbowData { arm, names })
+    }
+}
+
+/// The stepper, its settings and its outputs.
+#[derive(Debug)]
+pub struct Engine {
+    parameters: Parameters,
+    inputs: Inputs,
+    stepper: ElbowStepper,
+    names: Vec<String>,
+    fraction_a: f64,
+    state: State,
+    outputs: Outputs,
+}
+
+fn elbow_error(e: ElbowError) -> SimError {
+    SimError::Model(e.to_string())
+}
+
+impl Engine {
+    fn fourteen(&self) -> bool {
+        self.parameters.model == ElbowModelCode::Fourteen
+    }
+
+    /// Evaluates the instant at the inputs and writes the outputs.
+    fn evaluate(&mut self) -> Result<(), ElbowError> {
+        let fourteen = self.fourteen();
+        let i = self
+            .stepper
+            .evaluate(self.inputs.angle_target, self.inputs.hand_load_mass)?;
+        let o = &mut self.outputs;
+        o[0] = i.required;
+        o[1] = i.available;
+        o[2] = i.reserve;
+        let phi = self.fraction_a;
+        for k in 0..self.names.len() {
+            let slot = &mut o[MOMENTS + PER_MUSCLE * k..MOMENTS + PER_MUSCLE * (k + 1)];
+            let (force, a, c) = if fourteen {
+                let (ia, ib) = (2 * k, 2 * k + 1);
+                let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
+                let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
+                (
+                    i.force[ia] + i.force[ib],
+                    mix(i.activation[ia], i.activation[ib]),
+                    [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
+                )
+            } else {
+                (i.force[k], i.activation[k], i.compartments[k])
+            };
+            slot[0] = force;
+            slot[1] = a;
+            slot[2..5].copy_from_slice(&c);
+        }
+        let last = o.len() - 1;
+        o[last] = f64::from(u8::from(i.failed()));
+        Ok(())
+    }
+
+    fn write_state(&mut self) -> Result<(), SimError> {
+        let n = MuscleFatigue::N_VALUES;
+        for (k, m) in self.stepper.fatigue().iter().enumerate() {
+            m.write_values(&mut self.state.fatigue[n * k..n * (k + 1)])
+                .map_err(|e| SimError::BadState(e.to_string()))?;
+        }
+        Ok(())
+    }
+}
+
+/// The elbow FMU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ElbowFatigue;
+
+fn real_parameter(
+    unit: Unit,
+    min: f64,
+    max: f64,
+    get: fn(&Parameters) -> f64,
+    set: fn(&mut Parameters, f64),
+) -> Kind<ElbowFatigue> {
+    Kind::RealParameter {
+        unit,
+        min,
+        max,
+        get,
+        set,
+    }
+}
+
+fn output(unit: Unit, min: Option<f64>, max: Option<f64>, slot: usize) -> Kind<ElbowFatigue> {
+    Kind::RealOutput {
+        unit,
+        min,
+        max,
+        source: slot,
+    }
+}
+
+fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
+    let s = |t: &str| t.to_string();
+    let mut rows = vec![
+        (
+            s("model"),
+            s(
+                "Which model of Michaud et al. 2023: 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M \
+               (each muscle split into fibre groups A and B, eqs. 22-24); 2M is not served",
+            ),
+            Kind::IntegerParameter {
+                min: 1,
+                max: 2,
+                get: |p: &Parameters| match p.model {
+                    ElbowModelCode::Seven => 1,
+                    ElbowModelCode::Fourteen => 2,
+                },
+                set: |p: &mut Parameters, c: i32| {
+                    p.model = match c {
+                        1 => ElbowModelCode::Seven,
+                        2 => ElbowModelCode::Fourteen,
+                        _ => return false,
+                    };
+                    true
+                },
+            },
+        ),
+        (
+            s("criterion"),
+            s(
+                "Load-sharing criterion: -1 the paper's (sum F^2 for 7M, the fatigue-weighted eq. \
+               24 for 14M), 0 min max(F/F_max), 1 sum F^2, 2 sum (F/F_max)^2, 3 fatigue-weighted \
+               sum (F*F_i)^2",
+            ),
+            Kind::IntegerParameter {
+                min: -1,
+                max: Criterion::ALL.len() as i32 - 1,
+                get: |p: &Parameters| p.criterion.map_or(-1, |c| c.code()),
+                set: |p: &mut Parameters, c: i32| {
+                    if c == -1 {
+                        p.criterion = None;
+                        return true;
+                    }
+                    Criterion::from_code(c)
+                        .map(|k| p.criterion = Some(k))
+                        .is_some()
+                },
+            },
+        ),
+        (
+            s("fatigue.F"),
+            s(
+                "7M: fatigue rate F of every muscle's 3CCr, calibrated on the synthetic subject \
+               (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B",
+            ),
+            real_parameter(
+                Unit::PerSecond,
+                1e-5,
+                1.0,
+                |p| p.fatigue_rate,
+                |p, v| p.fatigue_rate = v,
+            ),
+        ),
+        (
+            s("fatigue.R"),
+            s("7M: recovery rate R of every muscle's 3CCr [1/s]"),
+            real_parameter(
+                Unit::PerSecond,
+                1e-6,
+                1.0,
+                |p| p.recovery_rate,
+                |p, v| p.recovery_rate = v,
+            ),
+        ),
+        (
+            s("fatigue.r"),
+            s(
+                "7M: rest multiplier r of every muscle's 3CCr (recovery r*R while the target load \
+               is 0) [1]",
+            ),
+            real_parameter(
+                Unit::One,
+                1.0,
+                100.0,
+                |p| p.rest_multiplier,
+                |p, v| p.rest_multiplier = v,
+            ),
+        ),
+        (
+            s("internal_step"),
+            s(
+                "Largest internal step: a communication step h is split into ceil(h / \
+               internal_step) equal steps [s]",
+            ),
+            real_parameter(
+                Unit::Second,
+                1e-4,
+                0.1,
+                |p| p.internal_step,
+                |p, v| p.internal_step = v,
+            ),
+        ),
+        (
+            s("hand_load.mass"),
+            format!(
+                "Mass held at the hand's centre of mass (a dumbbell), in the model's gravity, \
+                 0 to {MAX_LOAD} [kg]"
+            ),
+            Kind::RealInput {
+                unit: Unit::Kilogram,
+                min: 0.0,
+                max: MAX_LOAD,
+                get: |i: &Inputs| i.hand_load_mass,
+                set: |i: &mut Inputs, v| i.hand_load_mass = v,
+            },
+        ),
+        (
+            s("elbow.angle_target"),
+            format!(
+                "Elbow flexion held, quasi-static (0 full extension, {MAX_ANGLE}); the other \
+                 coordinates at the paper's posture, upper arm horizontal forward [rad]"
+            ),
+            Kind::RealInput {
+                unit: Unit::Radian,
+                min: 0.0,
+                max: MAX_ANGLE,
+                get: |i: &Inputs| i.angle_target,
+                set: |i: &mut Inputs, v| i.angle_target = v,
+            },
+        ),
+        (
+            s("elbow.moment_required"),
+            s(
+                "Elbow flexion moment the muscles must supply: forearm, hand and hand load at \
+               rest [N.m]",
+            ),
+            output(Unit::NewtonMetre, None, None, 0),
+        ),
+        (
+            s("elbow.moment_available"),
+            s(
+                "Available maximum elbow flexion moment: flexors at their fatigued F_max, \
+               extensors passive (eqs. 9, 21) [N.m]",
+            ),
+            output(Unit::NewtonMetre, None, None, 1),
+        ),
+        (
+            s("elbow.moment_reserve"),
+            s(
+                "Part of the required moment the muscles cannot supply (0 unless task_failed) \
+               [N.m]",
+            ),
+            output(Unit::NewtonMetre, None, None, 2),
+        ),
+    ];
+    for (k, name) in names.iter().enumerate() {
+        let at = MOMENTS + PER_MUSCLE * k;
+        rows.push((
+            format!("{name}.force"),
+            format!("Force of {name} from load sharing (14M: groups A + B) [N]"),
+            output(Unit::Newton, Some(0.0), None, at),
+        ));
+        rows.push((
+            format!("{name}.activation"),
+            format!("Activation of {name}, relative to the fresh muscle (eq. 8) [1]"),
+            output(Unit::One, None, None, at + 1),
+        ));
+        for (j, (c, what)) in [("MA", "active"), ("MR", "resting"), ("MF", "fatigued")]
+            .iter()
+            .enumerate()
+        {
+            rows.push((
+                format!("{name}.{c}"),
+                format!("3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B) [1]"),
+                output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
+            ));
+        }
+    }
+    rows.push((
+        s("task_failed"),
+        s(
+            "The available maximum elbow moment is below the required one: the static hold's \
+           failure (Michaud et al. 2023 sec. 3.1)",
+        ),
+        Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len()),
+    ));
+    rows
+}
+
+/// The MoBL-ARMS 41 file the FMU carries in `resources/`.
+pub fn resource_model_file(resource_dir: &Path) -> std::path::PathBuf {
+    resource_dir.join(PackagedModel::MoblArms41.osim_name())
+}
+
+impl FmuModel for ElbowFatigue {
+    type Data = ElbowData;
+    type Engine = Engine;
+    type Parameters = Parameters;
+    type Inputs = Inputs;
+    type Outputs = Outputs;
+    type State = State;
+    type RealSource = usize;
+    type BooleanSource = usize;
+
+    const IDENTIFIER: &'static str = "ElbowFatigue";
+    const LICENSE: &'static str = "Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS \
+         41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see \
+         resources/LICENSE-BSD-3-Clause-NonCommercial.txt";
+    const DEFAULT_STOP_TIME: f64 = 60.0;
+    const DEFAULT_STEP_SIZE: f64 = 0.01;
+    const TIME_SLACK_NAME: &'static str = "half an internal step";
+    const STATE_PARTS: &'static [&'static str] = &["fatigue"];
+
+    fn load(resource_dir: &Path) -> Result<ElbowData, ResourceError> {
+        let path = resource_model_file(resource_dir);
+        if !path.is_file() {
+            return Err(ResourceError::ModelFile {
+                dir: resource_dir.to_path_buf(),
+                reason: format!("holds no {}", PackagedModel::MoblArms41.osim_name()),
+            });
+        }
+        ElbowData::read(&path).map_err(|e| ResourceError::Model {
+            path,
+            reason: e.to_string(),
+        })
+    }
+
+    fn data_name(data: &ElbowData) -> String {
+        data.arm.model().name.clone()
+    }
+
+    fn table(engine: &Engine) -> Result<VariableTable<Self>, TableError> {
+        VariableTable::from_rows(rows(&engine.names))
+    }
+
+    fn description(data_name: &str) -> String {
+        format!(
+            "Fatigable elbow of Michaud et al. 2023 (7M or 14M, arm model: {data_name}): a load \
+             held at the hand at a set elbow angle, muscle forces and activations by static \
+             optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
+        )
+    }
+
+    fn documentation(table: &VariableTable<Self>, data_name: &str) -> String {
+        let version = env!("CARGO_PKG_VERSION");
+        format!(
+            r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>ElbowFatigue {version}</title>
+</head>
+<body>
+<h1>ElbowFatigue {version}: the fatigable elbow of Michaud et al. 2023</h1>
+<p>FMI 2.0 Co-Simulation FMU, GUID <code>{guid}</code>, built from the same library as
+AviatorNeck. Arm model: {model} (resources/), elbow flexion free, the other coordinates at the
+paper's posture (upper arm horizontal forward, forearm in neutral pronation). Quasi-static: at each
+internal step the elbow is at <code>elbow.angle_target</code> with <code>hand_load.mass</code> at
+the hand's centre of mass; the required moment is inverse dynamics at rest, the muscle forces
+come from static optimisation with each muscle's force bounds reduced by its 3CCr capacity, and
+the fatigue is advanced over the step with the activations as target loads. Defaults: the
+calibration on the project's synthetic subject (docs/elbow.md). The elbow's reaction force is
+not an output. Outputs are those of the FMU's time.</p>
+<h2>Variables</h2>
+<table>
+<tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>min</th><th>max</th><th>start</th><th>description</th></tr>
+{rows}</table>
+</body>
+</html>
+"#,
+            guid = html_escape(&table.guid()),
+            model = html_escape(data_name),
+            rows = variable_rows_html(table),
+        )
+    }
+
+    fn build(
+        data: &ElbowData,
+        parameters: Parameters,
+        start_time: f64,
+    ) -> Result<Engine, SimError> {
+        let mut arm = data.arm.clone();
+        let fatigue = ThreeCcr::new(
+            parameters.fatigue_rate,
+            parameters.recovery_rate,
+            parameters.rest_multiplier,
+        );
+        let kind = match parameters.model {
+            ElbowModelCode::Seven => ModelKind::SevenMuscle,
+            ElbowModelCode::Fourteen => ModelKind::FourteenMuscle {
+                fraction_a: MICHAUD_2023_GROUP_B.0,
+            },
+        };
+        let model = michaud2023_model(&mut arm, kind, fatigue, parameters.criterion)
+            .map_err(elbow_error)?;
+        let inputs = Inputs::default();
+        let stepper = ElbowStepper::new(arm, model, inputs.angle_target, inputs.hand_load_mass)
+            .map_err(elbow_error)?;
+        let n_act = stepper.fatigue().len();
+        let mut engine = Engine {
+            parameters,
+            inputs,
+            stepper,
+            names: data.names.clone(),
+            fraction_a: MICHAUD_2023_GROUP_B.0,
+            state: State {
+                time: start_time,
+                fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_act],
+            },
+            outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + 1],
+        };
+        engine.evaluate().map_err(elbow_error)?;
+        engine.write_state()?;
+        Ok(engine)
+    }
+
+    fn parameters(engine: &Engine) -> &Parameters {
+        &engine.parameters
+    }
+
+    fn inputs(engine: &Engine) -> &Inputs {
+        &engine.inputs
+    }
+
+    fn set_inputs(engine: &mut Engine, inputs: Inputs) -> Result<(), SimError> {
+        engine.inputs = inputs;
+        Ok(())
+    }
+
+    fn refresh_outputs(engine: &mut Engine) -> Result<(), SimError> {
+        engine.evaluate().map_err(elbow_error)
+    }
+
+    fn outputs(engine: &Engine) -> &Outputs {
+        &engine.outputs
+    }
+
+    fn advance_from(engine: &mut Engine, t: f64, h: f64) -> Result<(), SimError> {
+        let fail = |time: f64, e: ElbowError| SimError::StepFailed {
+            time,
+            reason: e.to_string(),
+        };
+        let n = (h / engine.parameters.internal_step - 1e-9).ceil().max(1.0);
+        let dt = h / n;
+        // The inputs may have changed since the last evaluation: the first step's target loads
+        // are those of the inputs now.
+        engine.evaluate().map_err(|e| fail(t, e))?;
+        for k in 0..n as u64 {
+            let time = t + k as f64 * dt;
+            engine.stepper.advance(dt).map_err(|e| fail(time, e))?;
+            engine.evaluate().map_err(|e| fail(time, e))?;
+        }
+        engine.state.time = t + h;
+        engine.write_state()
+    }
+
+    fn state(engine: &Engine) -> &State {
+        &engine.state
+    }
+
+    fn set_state(engine: &mut Engine, state: &State) -> Result<(), SimError> {
+        let n = MuscleFatigue::N_VALUES;
+        let mut fatigue = engine.stepper.fatigue().to_vec();
+        if state.fatigue.len() != n * fatigue.len() {
+            return Err(SimError::BadState(format!(
+                "{} fatigue numbers for {} actuators ({n} each)",
+                state.fatigue.len(),
+                fatigue.len()
+            )));
+        }
+        for (k, m) in fatigue.iter_mut().enumerate() {
+            m.read_values(&state.fatigue[n * k..n * (k + 1)])
+                .map_err(|e| SimError::BadState(e.to_string()))?;
+        }
+        engine
+            .stepper
+            .set_fatigue(&fatigue)
+            .map_err(|e| SimError::BadState(e.to_string()))?;
+        engine.state = state.clone();
+        engine.evaluate().map_err(elbow_error)
+    }
+
+    fn state_shape(state: &State) -> Vec<usize> {
+        vec![state.fatigue.len()]
+    }
+
+    fn flat_len(shape: &[usize]) -> usize {
+        1 + shape.iter().sum::<usize>()
+    }
+
+    fn flatten_state(state: &State) -> Vec<f64> {
+        let mut v = Vec::with_capacity(1 + state.fatigue.len());
+        v.push(state.time);
+        v.extend_from_slice(&state.fatigue);
+        v
+    }
+
+    fn unflatten_state(shape: &[usize], flat: &[f64]) -> Result<State, SimError> {
+        let want = Self::flat_len(shape);
+        match flat {
+            [time, fatigue @ ..] if flat.len() == want && time.is_finite() => Ok(State {
+                time: *time,
+                fatigue: fatigue.to_vec(),
+            }),
+            _ => Err(SimError::BadState(format!(
+                "expected a finite time and {} fatigue numbers, got {} numbers",
+                want - 1,
+                flat.len()
+            ))),
+        }
+    }
+
+    fn output_shape(outputs: &Outputs) -> Vec<usize> {
+        vec![outputs.len()]
+    }
+
+    fn read_real(offset: usize, outputs: &Outputs) -> f64 {
+        outputs.get(offset).copied().unwrap_or(f64::NAN)
+    }
+
+    fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
+        match outputs.get_mut(offset) {
+            Some(slot) => {
+                *slot = value;
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
+        outputs.get(offset).is_some_and(|v| *v != 0.0)
+    }
+
+    fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
+        if let Some(slot) = outputs.get_mut(offset) {
+            *slot = f64::from(u8::from(value));
+        }
+    }
+
+    fn input_range(_parameters: &Parameters) -> InputRange {
+        InputRange::Refuse
+    }
+
+    fn time_slack(parameters: &Parameters) -> f64 {
+        0.5 * parameters.internal_step
+    }
+}
