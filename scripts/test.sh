@@ -15,6 +15,8 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace
 step "package the FMU (target/fmu/AviatorNeck.fmu)"
 if [ -f fmu-build/src/main.rs ] && grep -q "fn main" fmu-build/src/main.rs && [ -d src/fmi ]; then
   cargo run --release -q -p fmu-build
+  # ElbowFatigue.fmu from the library just built (tests/fmi_elbow.rs, tests/python/test_fmpy.py)
+  cargo run --release -q -p fmu-build -- --model elbow --no-build
 fi
 step "cargo test"
 cargo test --workspace --release

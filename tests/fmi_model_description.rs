@@ -1,12 +1,12 @@
-//! The committed modelDescription/AviatorNeck.xml (and GProfileSource.xml, the second model the
-//! library serves) is exactly what the code generates, it parses
+//! The committed modelDescription/AviatorNeck.xml (and GProfileSource.xml and ElbowFatigue.xml,
+//! the other models the library serves) is exactly what the code generates, it parses
 //! with the `fmi` crate's FMI 2.0 schema, and it obeys the spec rules no validator checks
 //! (docs/fmi.md §2.1 faults I, N, O, P): VRs unique per base type, no `initial` on inputs,
 //! InitialUnknowns in index order, dependencies only on Knowns.
 //!
 //! Regenerate the committed copy on purpose with
 //! `cargo run --release -p fmu-build -- --write-model-description` (add `--model g-profile`
-//! for GProfileSource.xml).
+//! for GProfileSource.xml, `--model elbow` for ElbowFatigue.xml).
 
 mod fmi_support;
 
@@ -16,7 +16,9 @@ use std::str::FromStr;
 use fmi::fmi2::schema::{Causality, Fmi2ModelDescription};
 
 use aviator_neck::fmi::Description;
+use aviator_neck::fmi::elbow::{ElbowData, ElbowFatigue};
 use aviator_neck::fmi::g_profile_source::GProfileSource;
+use aviator_neck::model::packaged::PackagedModel;
 
 /// The committed modelDescription of the model `identifier`.
 fn committed_of(identifier: &str) -> String {
@@ -26,7 +28,7 @@ fn committed_of(identifier: &str) -> String {
     );
     std::fs::read_to_string(&path).unwrap_or_else(|e| {
         panic!(
-            "{path}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description` (with `--model g-profile` for GProfileSource)"
+            "{path}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description` (with `--model g-profile` for GProfileSource, `--model elbow` for ElbowFatigue)"
         )
     })
 }
@@ -49,6 +51,15 @@ fn models() -> Vec<(&'static str, String, String)> {
             Description::<GProfileSource>::of(&())
                 .unwrap()
                 .model_description,
+        ),
+        (
+            "ElbowFatigue",
+            committed_of("ElbowFatigue"),
+            Description::<ElbowFatigue>::of(
+                &ElbowData::read(&PackagedModel::MoblArms41.osim()).unwrap(),
+            )
+            .unwrap()
+            .model_description,
         ),
     ]
 }
