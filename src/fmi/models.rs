@@ -136,6 +136,16 @@ mod tests {
         let mut c = instantiate_by_guid(&request(&neck, &neck_dir)).unwrap();
         assert_eq!(c.guid(), neck);
         assert!(c.as_any().is::<Instance<AviatorNeck>>());
+        // The elbow finds its MoBL-ARMS 41 file; the neck's folder has none.
+        let mobl = crate::model::packaged::PackagedModel::MoblArms41.osim();
+        let elbow_dir = mobl.parent().unwrap();
+        let elbow = table_of::<ElbowFatigue>(&crate::fmi::elbow::ElbowData::read(&mobl).unwrap())
+            .unwrap()
+            .guid();
+        let mut c = instantiate_by_guid(&request(&elbow, elbow_dir)).unwrap();
+        assert_eq!(c.guid(), elbow);
+        assert!(c.as_any().is::<Instance<ElbowFatigue>>());
+        assert!(instantiate_by_guid(&request(&elbow, &neck_dir)).is_err());
         let m = instantiate_by_guid(&request("{wrong}", &neck_dir))
             .err()
             .expect("refused");
