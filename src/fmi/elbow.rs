@@ -562,8 +562,16 @@ not an output. Outputs are those of the FMU's time.</p>
             time,
             reason: e.to_string(),
         };
-        let n = (h / engine.parameters.internal_step - 1e-9).ceil().max(1.0);
-        let dt = h / n;
+        let step = engine.parameters.internal_step;
+        let n = (h / step - 1e-9).ceil().max(1.0);
+        // Hosts that count time differently (sums of the step, integer nanoseconds) pass an h
+        // off by an ulp or so: a whole number of internal steps is taken with the internal step
+        // itself, so that every host reads the same numbers.
+        let dt = if (n * step - h).abs() <= 1e-9 * h {
+            step
+        } else {
+            h / n
+        };
         // The inputs may have changed since the last evaluation: the first step's target loads
         // are those of the inputs now.
         engine.evaluate().map_err(|e| fail(t, e))?;
