@@ -8,6 +8,7 @@ use std::path::Path;
 use fmi_sys::fmi2::fmi2CallbackFunctions;
 
 use super::component::Component;
+use super::elbow::ElbowFatigue;
 use super::fmu_model::FmuModel;
 use super::g_profile_source::GProfileSource;
 use super::instance::Instance;
@@ -45,10 +46,12 @@ pub enum Refusal {
 /// An instance of `M` if the request's GUID is `M`'s, else why not.
 pub type Instantiator = fn(&Request) -> Result<Box<dyn Component>, Refusal>;
 
-/// Every served model: those that need no resources first (cheap to try), the neck (the
-/// default, whose reasons a host with a wrong GUID sees) last.
+/// Every served model: those that need no resources first (cheap to try), then the elbow (which
+/// looks for its own MoBL-ARMS 41 file only), the neck (the default, whose reasons a host with a
+/// wrong GUID sees) last.
 pub const MODELS: &[(&str, Instantiator)] = &[
     (GProfileSource::IDENTIFIER, instantiate::<GProfileSource>),
+    (ElbowFatigue::IDENTIFIER, instantiate::<ElbowFatigue>),
     (AviatorNeck::IDENTIFIER, instantiate::<AviatorNeck>),
 ];
 
@@ -133,6 +136,16 @@ mod tests {
         let mut c = instantiate_by_guid(&request(&neck, &neck_dir)).unwrap();
         assert_eq!(c.guid(), neck);
         assert!(c.as_any().is::<Instance<AviatorNeck>>());
+        // The elbow finds its MoBL-ARMS 41 file; the neck's folder has none.
+        let mobl = crate::model::packaged::PackagedModel::MoblArms41.osim();
+        let elbow_dir = mobl.parent().unwrap();
+        let elbow = table_of::<ElbowFatigue>(&crate::fmi::elbow::ElbowData::read(&mobl).unwrap())
+            .unwrap()
+            .guid();
+        let mut c = instantiate_by_guid(&request(&elbow, elbow_dir)).unwrap();
+        assert_eq!(c.guid(), elbow);
+        assert!(c.as_any().is::<Instance<ElbowFatigue>>());
+        assert!(instantiate_by_guid(&request(&elbow, &neck_dir)).is_err());
         let m = instantiate_by_guid(&request("{wrong}", &neck_dir))
             .err()
             .expect("refused");
