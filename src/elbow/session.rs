@@ -17,9 +17,8 @@
 use super::arm::ElbowArm;
 use super::error::ElbowError;
 use super::model::ElbowModel;
-use super::static_hold::{available_moment, fatigue_rate};
+use super::static_hold::{available_moment, elbow_sharing};
 use crate::fatigue::MuscleFatigue;
-use crate::load_sharing::{LoadSharing, Settings};
 use crate::muscle::hill::ForceBounds;
 
 /// What the subject does.
@@ -227,18 +226,7 @@ pub fn training_session(
             range: "one per actuator",
         });
     }
-    let f0: Vec<f64> = probe.iter().map(|a| a.hill.max_isometric_force).collect();
-    let mut sharing = LoadSharing::new(
-        1,
-        &f0,
-        Settings {
-            criterion: model.criterion,
-            ..Settings::default()
-        },
-    )?;
-    for (i, m) in model.fatigue.iter().enumerate() {
-        sharing.problem_mut().fatigue_rate[i] = fatigue_rate(m);
-    }
+    let mut sharing = elbow_sharing(&probe, &model.fatigue, model.criterion)?;
     let mut fatigue: Vec<MuscleFatigue> = model.fatigue.iter().map(MuscleFatigue::rested).collect();
     let mut bounds = vec![ForceBounds::default(); n];
     let mut target = vec![0.0; n];

@@ -69,6 +69,32 @@ pub fn fatigue_rate(model: &FatigueModel) -> f64 {
     }
 }
 
+/// The one-row load-sharing problem (the elbow flexion moment) of `actuators` under `criterion`,
+/// each actuator's fatigue rate from `fatigue` as its weight in eq. 24; moment arms and the
+/// required moment are the caller's to set.
+pub fn elbow_sharing(
+    actuators: &[Actuator],
+    fatigue: &[FatigueModel],
+    criterion: Criterion,
+) -> Result<LoadSharing, ElbowError> {
+    let f0: Vec<f64> = actuators
+        .iter()
+        .map(|a| a.hill.max_isometric_force)
+        .collect();
+    let mut sharing = LoadSharing::new(
+        1,
+        &f0,
+        Settings {
+            criterion,
+            ..Settings::default()
+        },
+    )?;
+    for (i, m) in fatigue.iter().enumerate() {
+        sharing.problem_mut().fatigue_rate[i] = fatigue_rate(m);
+    }
+    Ok(sharing)
+}
+
 /// Holds `required` (N·m) of elbow flexion moment with `actuators`, actuator i fatiguing by
 /// `fatigue[i]`, until failure or `settings.max_time`.
 pub fn static_hold(
@@ -102,27 +128,13 @@ pub fn static_hold(
     }
     let models = fatigue;
     let n = actuators.len();
-    let f0: Vec<f64> = actuators
-        .iter()
-        .map(|a| a.hill.max_isometric_force)
-        .collect();
-    let mut sharing = LoadSharing::new(
-        1,
-        &f0,
-        Settings {
-            criterion: settings.criterion,
-            ..Settings::default()
-        },
-    )?;
+    let mut sharing = elbow_sharing(actuators, models, settings.criterion)?;
     {
         let p = sharing.problem_mut();
         for (i, a) in actuators.iter().enumerate() {
             p.moment_arms[(0, i)] = a.moment_arm;
         }
         p.tau[0] = required;
-        for (i, m) in models.iter().enumerate() {
-            p.fatigue_rate[i] = fatigue_rate(m);
-        }
     }
     let mut fatigue: Vec<MuscleFatigue> = models.iter().map(MuscleFatigue::rested).collect();
     let mut bounds = vec![ForceBounds::default(); n];

@@ -13,10 +13,10 @@
 use super::arm::ElbowArm;
 use super::error::ElbowError;
 use super::model::{ElbowModel, ModelKind};
-use super::static_hold::{available_moment, fatigue_rate};
+use super::static_hold::{available_moment, elbow_sharing};
 use crate::fatigue::presets::find_preset;
 use crate::fatigue::{FatigueModel, MuscleFatigue, ThreeCcr};
-use crate::load_sharing::{Criterion, LoadSharing, Settings};
+use crate::load_sharing::{Criterion, LoadSharing};
 use crate::muscle::hill::ForceBounds;
 
 /// One instant of the elbow.
@@ -77,18 +77,7 @@ impl ElbowStepper {
                 range: "one per actuator",
             });
         }
-        let f0: Vec<f64> = probe.iter().map(|a| a.hill.max_isometric_force).collect();
-        let mut sharing = LoadSharing::new(
-            1,
-            &f0,
-            Settings {
-                criterion: model.criterion,
-                ..Settings::default()
-            },
-        )?;
-        for (i, m) in model.fatigue.iter().enumerate() {
-            sharing.problem_mut().fatigue_rate[i] = fatigue_rate(m);
-        }
+        let sharing = elbow_sharing(&probe, &model.fatigue, model.criterion)?;
         let fatigue = model.fatigue.iter().map(MuscleFatigue::rested).collect();
         let mut s = ElbowStepper {
             arm,

@@ -196,22 +196,6 @@ impl Engine {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ElbowFatigue;
 
-fn real_parameter(
-    unit: Unit,
-    min: f64,
-    max: f64,
-    get: fn(&Parameters) -> f64,
-    set: fn(&mut Parameters, f64),
-) -> Kind<ElbowFatigue> {
-    Kind::RealParameter {
-        unit,
-        min,
-        max,
-        get,
-        set,
-    }
-}
-
 fn output(unit: Unit, min: Option<f64>, max: Option<f64>, slot: usize) -> Kind<ElbowFatigue> {
     Kind::RealOutput {
         unit,
@@ -275,7 +259,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "7M: fatigue rate F of every muscle's 3CCr, calibrated on the synthetic subject \
                (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B",
             ),
-            real_parameter(
+            Kind::<ElbowFatigue>::real_parameter(
                 Unit::PerSecond,
                 1e-5,
                 1.0,
@@ -286,7 +270,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("fatigue.R"),
             s("7M: recovery rate R of every muscle's 3CCr [1/s]"),
-            real_parameter(
+            Kind::<ElbowFatigue>::real_parameter(
                 Unit::PerSecond,
                 1e-6,
                 1.0,
@@ -300,7 +284,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "7M: rest multiplier r of every muscle's 3CCr (recovery r*R while the target load \
                is 0) [1]",
             ),
-            real_parameter(
+            Kind::<ElbowFatigue>::real_parameter(
                 Unit::One,
                 1.0,
                 100.0,
@@ -314,7 +298,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "Largest internal step: a communication step h is split into ceil(h / \
                internal_step) equal steps [s]",
             ),
-            real_parameter(
+            Kind::<ElbowFatigue>::real_parameter(
                 Unit::Second,
                 1e-4,
                 0.1,

@@ -104,22 +104,6 @@ impl Engine {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct GProfileSource;
 
-fn real_parameter(
-    unit: Unit,
-    min: f64,
-    max: f64,
-    get: fn(&Parameters) -> f64,
-    set: fn(&mut Parameters, f64),
-) -> Kind<GProfileSource> {
-    Kind::RealParameter {
-        unit,
-        min,
-        max,
-        get,
-        set,
-    }
-}
-
 fn rows() -> Vec<(String, String, Kind<GProfileSource>)> {
     let l = LOAD_FACTOR_LIMIT_G;
     let mut rows = vec![
@@ -142,7 +126,7 @@ fn rows() -> Vec<(String, String, Kind<GProfileSource>)> {
             "constant_gz".to_string(),
             "+Gz of the constant profile (profile = 0), head-to-foot, eyeballs down positive [g]"
                 .to_string(),
-            real_parameter(
+            Kind::<GProfileSource>::real_parameter(
                 Unit::StandardGravity,
                 -l,
                 l,
@@ -154,13 +138,19 @@ fn rows() -> Vec<(String, String, Kind<GProfileSource>)> {
             "scale".to_string(),
             "Factor on the profile's +Gz; the scaled profile must stay within +-15 g [1]"
                 .to_string(),
-            real_parameter(Unit::One, 0.0, 10.0, |p| p.scale, |p, v| p.scale = v),
+            Kind::<GProfileSource>::real_parameter(
+                Unit::One,
+                0.0,
+                10.0,
+                |p| p.scale,
+                |p, v| p.scale = v,
+            ),
         ),
         (
             "load_factor_x".to_string(),
             "Constant load factor along aircraft x (forward), output as load_factor.x [g]"
                 .to_string(),
-            real_parameter(
+            Kind::<GProfileSource>::real_parameter(
                 Unit::StandardGravity,
                 -l,
                 l,
@@ -172,7 +162,7 @@ fn rows() -> Vec<(String, String, Kind<GProfileSource>)> {
             "load_factor_y".to_string(),
             "Constant load factor along aircraft y (right), output as load_factor.y [g]"
                 .to_string(),
-            real_parameter(
+            Kind::<GProfileSource>::real_parameter(
                 Unit::StandardGravity,
                 -l,
                 l,

@@ -74,6 +74,25 @@ pub enum Kind<M: FmuModel = AviatorNeck> {
     BooleanOutput(M::BooleanSource),
 }
 
+impl<M: FmuModel> Kind<M> {
+    /// A Real parameter with its unit, closed range and accessors.
+    pub fn real_parameter(
+        unit: Unit,
+        min: f64,
+        max: f64,
+        get: fn(&M::Parameters) -> f64,
+        set: fn(&mut M::Parameters, f64),
+    ) -> Self {
+        Kind::RealParameter {
+            unit,
+            min,
+            max,
+            get,
+            set,
+        }
+    }
+}
+
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BaseType {
