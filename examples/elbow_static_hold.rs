@@ -7,12 +7,10 @@
 //! `OUT_DIR/static_hold_2M.csv` and `static_hold_7M.csv` (default `out/elbow-uncalibrated`) and prints
 //! the failure times.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use aviator_neck::elbow::{
-    Actuator, DUMBBELL_SHARE_OF_MVC, ElbowAtAngle, HoldRun, HoldSettings, STATIC_HOLD_ANGLE_DEG,
+    Actuator, DUMBBELL_SHARE_OF_MVC, ElbowAtAngle, HoldSettings, STATIC_HOLD_ANGLE_DEG,
     lump_two_muscle, static_hold,
 };
 use aviator_neck::fatigue::presets::find_preset;
@@ -21,32 +19,6 @@ use aviator_neck::load_sharing::Criterion;
 /// F, R, r of every muscle: the paper's own fit is not published, so a published elbow-flexor
 /// 3CCr set stands in (docs/elbow.md).
 const FATIGUE_PRESET: &str = "rakshit-2021-elbow-flexor-male";
-
-fn write_csv(path: &PathBuf, names: &[String], run: &HoldRun) -> std::io::Result<()> {
-    let mut out = BufWriter::new(File::create(path)?);
-    write!(out, "time_s,required_Nm,available_Nm,reserve_Nm")?;
-    for n in names {
-        write!(out, ",{n}_force_N,{n}_activation,{n}_MA,{n}_MR,{n}_MF")?;
-    }
-    writeln!(out)?;
-    for s in &run.samples {
-        write!(
-            out,
-            "{:.3},{:.6},{:.6},{:.6}",
-            s.time, s.required, s.available, s.reserve
-        )?;
-        for i in 0..names.len() {
-            let [ma, mr, mf] = s.compartments[i];
-            write!(
-                out,
-                ",{:.6},{:.6},{:.6},{:.6},{:.6}",
-                s.force[i], s.activation[i], ma, mr, mf
-            )?;
-        }
-        writeln!(out)?;
-    }
-    out.flush()
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out_dir = PathBuf::from(
@@ -102,7 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &settings,
         )?;
         let path = out_dir.join(format!("static_hold_{label}.csv"));
-        write_csv(&path, &names, &run)?;
+        run.write_csv(&names, &path)?;
         match run.failure_time {
             Some(t) => println!(
                 "{label}: MVC {mvc:.2} N·m, dumbbell {mass:.2} kg, required {required:.2} N·m, failure at {t:.2} s ({})",

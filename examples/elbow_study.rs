@@ -18,7 +18,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use aviator_neck::elbow::{
-    ElbowArm, ElbowAtAngle, HoldRun, HoldSettings, SessionProtocol, SessionRun, SessionSettings,
+    ElbowArm, ElbowAtAngle, HoldSettings, SessionProtocol, SessionRun, SessionSettings,
     SyntheticSubject, calibrate_models, michaud2023_synthetic_dir, static_hold, training_session,
 };
 use aviator_neck::model::elbow::ArmPosture;
@@ -31,32 +31,6 @@ const DT: f64 = 0.01;
 const PULL_RISE: f64 = 0.5;
 
 type Out = Result<(), Box<dyn std::error::Error>>;
-
-fn hold_csv(path: &Path, names: &[String], run: &HoldRun) -> std::io::Result<()> {
-    let mut out = BufWriter::new(File::create(path)?);
-    write!(out, "time_s,required_Nm,available_Nm,reserve_Nm")?;
-    for n in names {
-        write!(out, ",{n}_force_N,{n}_activation,{n}_MA,{n}_MR,{n}_MF")?;
-    }
-    writeln!(out)?;
-    for s in &run.samples {
-        write!(
-            out,
-            "{:.3},{:.6},{:.6},{:.6}",
-            s.time, s.required, s.available, s.reserve
-        )?;
-        for i in 0..names.len() {
-            let [ma, mr, mf] = s.compartments[i];
-            write!(
-                out,
-                ",{:.6},{:.6},{:.6},{:.6},{:.6}",
-                s.force[i], s.activation[i], ma, mr, mf
-            )?;
-        }
-        writeln!(out)?;
-    }
-    out.flush()
-}
 
 fn session_csv(path: &Path, names: &[String], run: &SessionRun) -> std::io::Result<()> {
     let mut out = BufWriter::new(File::create(path)?);
@@ -196,10 +170,9 @@ fn main() -> Out {
         let t = run.failure_time.ok_or("no failure within 600 s")?;
         writeln!(md, "| {} | {t:.2} | {paper} |", m.kind.label())?;
         let an = m.actuator_names(&names);
-        hold_csv(
-            &out.join(format!("static_hold_{}.csv", m.kind.label())),
+        run.write_csv(
             &an,
-            &run,
+            &out.join(format!("static_hold_{}.csv", m.kind.label())),
         )?;
         holds.push((m.kind.label(), an, run));
     }

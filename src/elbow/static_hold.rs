@@ -5,6 +5,10 @@
 //! in the paper. Failure: the available maximum elbow flexion moment falls below the required
 //! moment (§3.1).
 
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
 use super::actuator::Actuator;
 use super::error::ElbowError;
 use crate::fatigue::{FatigueModel, MuscleFatigue};
@@ -48,6 +52,36 @@ pub struct HoldRun {
     pub samples: Vec<HoldSample>,
     /// First sample time at which the available moment is below the required one (s).
     pub failure_time: Option<f64>,
+}
+
+impl HoldRun {
+    /// The run as CSV: time (s), required, available and reserve moments (N·m), then each
+    /// actuator's force (N), activation, MA, MR and MF (1), under `names`' headings.
+    pub fn write_csv(&self, names: &[String], path: &Path) -> std::io::Result<()> {
+        let mut out = BufWriter::new(File::create(path)?);
+        write!(out, "time_s,required_Nm,available_Nm,reserve_Nm")?;
+        for n in names {
+            write!(out, ",{n}_force_N,{n}_activation,{n}_MA,{n}_MR,{n}_MF")?;
+        }
+        writeln!(out)?;
+        for s in &self.samples {
+            write!(
+                out,
+                "{:.3},{:.6},{:.6},{:.6}",
+                s.time, s.required, s.available, s.reserve
+            )?;
+            for i in 0..names.len() {
+                let [ma, mr, mf] = s.compartments[i];
+                write!(
+                    out,
+                    ",{:.6},{:.6},{:.6},{:.6},{:.6}",
+                    s.force[i], s.activation[i], ma, mr, mf
+                )?;
+            }
+            writeln!(out)?;
+        }
+        out.flush()
+    }
 }
 
 /// Available maximum elbow flexion moment (N·m): flexors at their F_max, extensors at their
