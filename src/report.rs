@@ -33,13 +33,42 @@ pub enum ReportError {
 ///
 /// Numbers are written in the shortest form that reads back to the same `f64` (the `ryu`
 /// algorithm, the same digits as Rust's `{:?}`), straight into the file's buffer: formatting
-/// was a fifth of the main study's wall time when each number went through `format!`.
+/// was a fifth of the main study's wall time when each number went through `format!`. A
+/// column whose value has the same bits as in the row above reuses that row's text (a third of
+/// the main study's cells do: inputs, flags, saturated and resting muscles), and a row goes to
+/// the file's buffer as one slice.
 pub struct CsvLog {
     path: PathBuf,
     writer: BufWriter<File>,
     number: ryu::Buffer,
+    /// Per column, the last value's bits and its text.
+    last: Vec<(u64, CellText)>,
+    /// The row being written.
+    line: Vec<u8>,
     rows: usize,
     flush_every: usize,
+}
+
+/// A number's text as the CSV holds it (ryu writes at most 24 bytes).
+#[derive(Debug, Clone, Copy)]
+struct CellText {
+    bytes: [u8; 24],
+    len: u8,
+}
+
+impl CellText {
+    fn new(text: &str) -> Self {
+        let mut bytes = [0; 24];
+        bytes[..text.len()].copy_from_slice(text.as_bytes());
+        CellText {
+            bytes,
+            len: text.len() as u8,
+        }
+    }
+
+    fn as_bytes(&self) -> &[u8] {
+        &self.bytes[..usize::from(self.len)]
+    }
 }
 
 impl CsvLog {
@@ -63,6 +92,8 @@ impl CsvLog {
             path: path.to_path_buf(),
             writer,
             number: ryu::Buffer::new(),
+            last: Vec::new(),
+            line: Vec::new(),
             rows: 0,
             flush_every: 100,
         })
@@ -70,14 +101,25 @@ impl CsvLog {
 
     /// Appends one row of numbers (each in its shortest round-trip form).
     pub fn row(&mut self, values: &[f64]) -> Result<(), ReportError> {
-        let mut line = Ok(());
-        for (i, v) in values.iter().enumerate() {
-            let sep: &[u8] = if i == 0 { b"" } else { b"," };
-            line = line
-                .and_then(|()| self.writer.write_all(sep))
-                .and_then(|()| self.writer.write_all(self.number.format(*v).as_bytes()));
+        if self.last.len() != values.len() {
+            // A start that is a true entry: the bits of one NaN, and its text.
+            let nan = f64::from_bits(u64::MAX);
+            let start = (nan.to_bits(), CellText::new(self.number.format(nan)));
+            self.last = vec![start; values.len()];
         }
-        line.and_then(|()| self.writer.write_all(b"\n"))
+        self.line.clear();
+        for (i, (v, last)) in values.iter().zip(&mut self.last).enumerate() {
+            if i > 0 {
+                self.line.push(b',');
+            }
+            if v.to_bits() != last.0 {
+                *last = (v.to_bits(), CellText::new(self.number.format(*v)));
+            }
+            self.line.extend_from_slice(last.1.as_bytes());
+        }
+        self.line.push(b'\n');
+        self.writer
+            .write_all(&self.line)
             .map_err(|e| self.error(&e))?;
         self.rows += 1;
         if self.rows.is_multiple_of(self.flush_every) {
@@ -240,6 +282,36 @@ mod tests {
             assert_eq!(b.to_bits(), v.to_bits(), "{v:?} came back as {b:?}");
         }
         assert!(lines.next().unwrap().parse::<f64>().unwrap().is_nan());
+    }
+
+    #[test]
+    fn csv_reused_text_equals_fresh_formatting() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("r.csv");
+        let nan = f64::from_bits(u64::MAX);
+        let rows = [
+            vec![0.0, 1.5, nan, 2.0],
+            vec![0.0, 1.5, nan, 2.0],
+            vec![-0.0, 1.5, 7.25, 2.0],
+            vec![0.0, -1.5, 7.25, f64::NAN],
+            vec![0.1, 0.2],
+            vec![0.1, 0.3],
+        ];
+        let mut expected = String::from("a,b,c,d\n");
+        {
+            let head: Vec<String> = ["a", "b", "c", "d"].map(String::from).to_vec();
+            let mut log = CsvLog::create(&f, &head).unwrap();
+            for r in &rows {
+                log.row(r).unwrap();
+                let texts: Vec<String> = r
+                    .iter()
+                    .map(|v| ryu::Buffer::new().format(*v).to_string())
+                    .collect();
+                expected += &texts.join(",");
+                expected += "\n";
+            }
+        }
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), expected);
     }
 
     #[test]
