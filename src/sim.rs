@@ -26,7 +26,7 @@ mod step_error;
 
 pub use outputs::{ANGLES, AXES, Extent, Output, OutputLayout, OutputSpec, Outputs, Value};
 pub use parameter_table::{CodedField, INPUT_TABLE, PARAMETER_TABLE, ParameterField, RealField};
-use pipeline::{NoClock, Pipeline, StageClock};
+use pipeline::{NoClock, Observed, Pipeline, StageClock};
 pub use step_error::{Stage, StepError};
 
 /// The thresholds of [`Outputs::posture_held`] on the unmet torque, owned by the load sharing.
@@ -533,7 +533,8 @@ impl Simulator {
 
     /// Advances from the current time by `h` (s) in internal steps of at most
     /// `params.internal_step`, ending exactly at `time + h`. On error the state is that of the
-    /// last completed internal step.
+    /// last completed internal step. The outputs are those of the last internal step; the steps
+    /// before it skip the joint reactions and net loads, which no state depends on.
     pub fn advance(&mut self, h: f64) -> Result<(), SimError> {
         self.advance_with(h, &mut NoClock, &mut 0)
     }
@@ -594,6 +595,11 @@ impl Simulator {
                     &mut self.state,
                     &mut self.outputs,
                     dt,
+                    if k + 1 == n_steps {
+                        Observed::Yes
+                    } else {
+                        Observed::No
+                    },
                     clock,
                 )
                 .map_err(|e| SimError::StepFailed {

@@ -49,3 +49,28 @@ fn other_step_lengths_are_split_evenly_and_end_on_time() {
     // posture exactly here, so the muscles' fatigue is what moves.)
     assert_ne!(a.state().fatigue, b.state().fatigue);
 }
+
+/// The internal steps before a communication point skip the joint reactions and net loads
+/// (no state depends on them): one advance of 10 ms must give the bits of ten advances of 1 ms,
+/// each of which computes them.
+#[test]
+fn unobserved_internal_steps_change_no_output() {
+    let (mut whole, mut split) = (simulator(), simulator());
+    for _ in 0..20 {
+        whole.advance(0.01).unwrap();
+        for _ in 0..10 {
+            split.advance(0.001).unwrap();
+        }
+        assert_eq!(whole.state().q, split.state().q);
+        assert_eq!(whole.state().fatigue, split.state().fatigue);
+        assert_eq!(whole.outputs(), split.outputs());
+    }
+    assert!(
+        whole
+            .outputs()
+            .level_net_moment(7)
+            .iter()
+            .any(|m| *m != 0.0),
+        "the compared outputs include the net loads"
+    );
+}

@@ -46,6 +46,17 @@ impl StageClock for NoClock {
     fn lap(&mut self, _stage: usize) {}
 }
 
+/// Whether a step's outputs are read after it. The joint reactions and net loads change no
+/// state, so the internal steps before a communication point (whose outputs the next step
+/// overwrites unread) skip them: a tenth of a step, in the FMU's 10 ms doStep nine times over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Observed {
+    /// The last step before the caller reads the outputs: every output is computed.
+    Yes,
+    /// A step whose outputs nobody reads: the joint reactions and net loads are left stale.
+    No,
+}
+
 /// Everything derived from the model, sized once; the stages of the step run on it.
 #[derive(Debug)]
 pub(super) struct Pipeline {
@@ -67,6 +78,7 @@ pub(super) struct Pipeline {
 
 impl Pipeline {
     /// One internal step of length `dt` (s) (0: evaluate only).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn step(
         &mut self,
         model: &Model,
@@ -74,6 +86,7 @@ impl Pipeline {
         state: &mut State,
         out: &mut Outputs,
         dt: f64,
+        observed: Observed,
         clock: &mut impl StageClock,
     ) -> Result<(), StepError> {
         let base = base_motion(inputs, &self.load_factor_point);
@@ -122,15 +135,17 @@ impl Pipeline {
             &self.required.tau_red,
         )?;
         clock.lap(6);
-        self.loads.compute(
-            model,
-            body,
-            full_forward,
-            &base,
-            &self.muscles.paths,
-            forces,
-            out,
-        )?;
+        if observed == Observed::Yes {
+            self.loads.compute(
+                model,
+                body,
+                full_forward,
+                &base,
+                &self.muscles.paths,
+                forces,
+                out,
+            )?;
+        }
         self.control.head_outputs(&body.dws, self.failure, out);
         clock.lap(7);
         if dt > 0.0 {
@@ -153,7 +168,15 @@ impl Pipeline {
         out: &mut Outputs,
     ) -> Result<(), StepError> {
         let mut copy = state.clone();
-        self.step(model, inputs, &mut copy, out, 0.0, &mut NoClock)
+        self.step(
+            model,
+            inputs,
+            &mut copy,
+            out,
+            0.0,
+            Observed::Yes,
+            &mut NoClock,
+        )
     }
 
     /// Builds the pipeline of `model` (the assembled pilot) under `params`; also returns the
