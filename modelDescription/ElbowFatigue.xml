@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElbowFatigue"
-  guid="{71714fe1-05bb-5a72-7072-29b8da38a8f4}"
-  description="Fatigable elbow of Michaud et al. 2023 (7M or 14M, arm model: Right): a load held at the hand at a set elbow angle, muscle forces and activations by static optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
+  guid="{0fad9dca-2dce-e9c5-e45c-823b39f5aa0f}"
+  description="Fatigable elbow of Michaud et al. 2023 (2M, 7M or 14M, arm model: Right): a load held at the hand at a set elbow angle, muscle forces and activations by static optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
   version="0.1.0"
   license="Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS 41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see resources/LICENSE-BSD-3-Clause-NonCommercial.txt"
   generationTool="aviator-neck 0.1.0"
@@ -55,23 +55,23 @@
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="model" valueReference="0" description="Which model of Michaud et al. 2023: 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M (each muscle split into fibre groups A and B, eqs. 22-24); 2M is not served" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="model" valueReference="0" description="Which model of Michaud et al. 2023: 0 2M (one flexor and one extensor lumped from the seven muscles; each muscle&apos;s outputs are its group&apos;s, the force shared by F0), 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M (each muscle split into fibre groups A and B, eqs. 22-24)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="criterion" valueReference="1" description="Load-sharing criterion: -1 the paper&apos;s (sum F^2 for 7M, the fatigue-weighted eq. 24 for 14M), 0 min max(F/F_max), 1 sum F^2, 2 sum (F/F_max)^2, 3 fatigue-weighted sum (F*F_i)^2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="criterion" valueReference="1" description="Load-sharing criterion: -1 the paper&apos;s (sum F^2 for 2M and 7M, the fatigue-weighted eq. 24 for 14M), 0 min max(F/F_max), 1 sum F^2, 2 sum (F/F_max)^2, 3 fatigue-weighted sum (F*F_i)^2" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="3" start="-1"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="fatigue.F" valueReference="2" description="7M: fatigue rate F of every muscle&apos;s 3CCr, calibrated on the synthetic subject (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fatigue.F" valueReference="2" description="2M and 7M: fatigue rate F of every actuator&apos;s 3CCr, calibrated on the synthetic subject (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-5" max="1.0" start="0.0097"/>
     </ScalarVariable>
     <!-- 4 -->
-    <ScalarVariable name="fatigue.R" valueReference="3" description="7M: recovery rate R of every muscle&apos;s 3CCr [1/s]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fatigue.R" valueReference="3" description="2M and 7M: recovery rate R of every actuator&apos;s 3CCr [1/s]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-6" max="1.0" start="0.00094"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="fatigue.r" valueReference="4" description="7M: rest multiplier r of every muscle&apos;s 3CCr (recovery r*R while the target load is 0) [1]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fatigue.r" valueReference="4" description="2M and 7M: rest multiplier r of every actuator&apos;s 3CCr (recovery r*R while the target load is 0) [1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1.0" max="100.0" start="15.0"/>
     </ScalarVariable>
     <!-- 6 -->
@@ -99,143 +99,143 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="TRIlong.force" valueReference="11" description="Force of TRIlong from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlong.force" valueReference="11" description="Force of TRIlong from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="TRIlong.activation" valueReference="12" description="Activation of TRIlong, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlong.activation" valueReference="12" description="Activation of TRIlong, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="TRIlong.MA" valueReference="13" description="3CCr active fraction MA of TRIlong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlong.MA" valueReference="13" description="3CCr active fraction MA of TRIlong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="TRIlong.MR" valueReference="14" description="3CCr resting fraction MR of TRIlong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlong.MR" valueReference="14" description="3CCr resting fraction MR of TRIlong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="TRIlong.MF" valueReference="15" description="3CCr fatigued fraction MF of TRIlong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlong.MF" valueReference="15" description="3CCr fatigued fraction MF of TRIlong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="TRIlat.force" valueReference="16" description="Force of TRIlat from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlat.force" valueReference="16" description="Force of TRIlat from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="TRIlat.activation" valueReference="17" description="Activation of TRIlat, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlat.activation" valueReference="17" description="Activation of TRIlat, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="TRIlat.MA" valueReference="18" description="3CCr active fraction MA of TRIlat (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlat.MA" valueReference="18" description="3CCr active fraction MA of TRIlat (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="TRIlat.MR" valueReference="19" description="3CCr resting fraction MR of TRIlat (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlat.MR" valueReference="19" description="3CCr resting fraction MR of TRIlat (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="TRIlat.MF" valueReference="20" description="3CCr fatigued fraction MF of TRIlat (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRIlat.MF" valueReference="20" description="3CCr fatigued fraction MF of TRIlat (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="TRImed.force" valueReference="21" description="Force of TRImed from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRImed.force" valueReference="21" description="Force of TRImed from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="TRImed.activation" valueReference="22" description="Activation of TRImed, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRImed.activation" valueReference="22" description="Activation of TRImed, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="TRImed.MA" valueReference="23" description="3CCr active fraction MA of TRImed (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRImed.MA" valueReference="23" description="3CCr active fraction MA of TRImed (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="TRImed.MR" valueReference="24" description="3CCr resting fraction MR of TRImed (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRImed.MR" valueReference="24" description="3CCr resting fraction MR of TRImed (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="TRImed.MF" valueReference="25" description="3CCr fatigued fraction MF of TRImed (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="TRImed.MF" valueReference="25" description="3CCr fatigued fraction MF of TRImed (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="BIClong.force" valueReference="26" description="Force of BIClong from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BIClong.force" valueReference="26" description="Force of BIClong from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="BIClong.activation" valueReference="27" description="Activation of BIClong, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BIClong.activation" valueReference="27" description="Activation of BIClong, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="BIClong.MA" valueReference="28" description="3CCr active fraction MA of BIClong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BIClong.MA" valueReference="28" description="3CCr active fraction MA of BIClong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="BIClong.MR" valueReference="29" description="3CCr resting fraction MR of BIClong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BIClong.MR" valueReference="29" description="3CCr resting fraction MR of BIClong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="BIClong.MF" valueReference="30" description="3CCr fatigued fraction MF of BIClong (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BIClong.MF" valueReference="30" description="3CCr fatigued fraction MF of BIClong (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="BICshort.force" valueReference="31" description="Force of BICshort from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BICshort.force" valueReference="31" description="Force of BICshort from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="BICshort.activation" valueReference="32" description="Activation of BICshort, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BICshort.activation" valueReference="32" description="Activation of BICshort, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="BICshort.MA" valueReference="33" description="3CCr active fraction MA of BICshort (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BICshort.MA" valueReference="33" description="3CCr active fraction MA of BICshort (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="BICshort.MR" valueReference="34" description="3CCr resting fraction MR of BICshort (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BICshort.MR" valueReference="34" description="3CCr resting fraction MR of BICshort (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="BICshort.MF" valueReference="35" description="3CCr fatigued fraction MF of BICshort (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BICshort.MF" valueReference="35" description="3CCr fatigued fraction MF of BICshort (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="BRA.force" valueReference="36" description="Force of BRA from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRA.force" valueReference="36" description="Force of BRA from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="BRA.activation" valueReference="37" description="Activation of BRA, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRA.activation" valueReference="37" description="Activation of BRA, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="BRA.MA" valueReference="38" description="3CCr active fraction MA of BRA (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRA.MA" valueReference="38" description="3CCr active fraction MA of BRA (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="BRA.MR" valueReference="39" description="3CCr resting fraction MR of BRA (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRA.MR" valueReference="39" description="3CCr resting fraction MR of BRA (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="BRA.MF" valueReference="40" description="3CCr fatigued fraction MF of BRA (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRA.MF" valueReference="40" description="3CCr fatigued fraction MF of BRA (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="BRD.force" valueReference="41" description="Force of BRD from load sharing (14M: groups A + B) [N]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRD.force" valueReference="41" description="Force of BRD from load sharing (14M: groups A + B; 2M: its group&apos;s, shared by F0) [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0.0"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="BRD.activation" valueReference="42" description="Activation of BRD, relative to the fresh muscle (eq. 8) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRD.activation" valueReference="42" description="Activation of BRD, relative to the fresh muscle (eq. 8) (2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="BRD.MA" valueReference="43" description="3CCr active fraction MA of BRD (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRD.MA" valueReference="43" description="3CCr active fraction MA of BRD (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="BRD.MR" valueReference="44" description="3CCr resting fraction MR of BRD (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRD.MR" valueReference="44" description="3CCr resting fraction MR of BRD (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="BRD.MF" valueReference="45" description="3CCr fatigued fraction MF of BRD (14M: phi*A + (1 - phi)*B) [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="BRD.MF" valueReference="45" description="3CCr fatigued fraction MF of BRD (14M: phi*A + (1 - phi)*B; 2M: its group&apos;s) [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 47 -->

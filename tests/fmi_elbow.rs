@@ -1,5 +1,5 @@
 //! The packaged ElbowFatigue.fmu through the `fmi` crate's FMI 2.0 importer: 60 s of a held
-//! dumbbell at 50° (7M and 14M) gives the core engine's numbers (`ElbowStepper` called
+//! dumbbell at 50° (2M, 7M and 14M) gives the core engine's numbers (`ElbowStepper` called
 //! directly), fatigue rises, the available moment falls, and `task_failed` turns true when
 //! `static_hold` fails; a saved FMU state replays the same steps.
 //!
@@ -112,6 +112,7 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
     let import = import();
     let angle = STATIC_HOLD_ANGLE_DEG.to_radians();
     for (code, kind) in [
+        (0, ModelKind::TwoMuscle),
         (1, ModelKind::SevenMuscle),
         (
             2,
@@ -156,6 +157,15 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
         arm.tabulate(TABLE_STEP_DEG).unwrap();
         let (f, r, rm) = MICHAUD_2023_FATIGUE;
         let model = michaud2023_model(&mut arm, kind, ThreeCcr::new(f, r, rm), None).unwrap();
+        // 2M: BIClong shows the lumped flexor's force in proportion to its F0.
+        let biclong_share = {
+            let f0 = |i: usize| arm.model().muscles[i].max_isometric_force;
+            let flexors: f64 = (0..MUSCLES.len())
+                .filter(|&i| model.flexor[i])
+                .map(f0)
+                .sum();
+            f0(MUSCLES.iter().position(|m| *m == "BIClong").unwrap()) / flexors
+        };
         let mut core = ElbowStepper::new(arm, model, angle, mass).unwrap();
         for (k, row) in rows.iter().enumerate() {
             if k > 0 {
@@ -170,6 +180,17 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
                 i.required,
                 i.available,
                 i.failed()
+            );
+            let biclong = match kind {
+                ModelKind::TwoMuscle => biclong_share * i.force[0],
+                ModelKind::SevenMuscle => i.force[3],
+                ModelKind::FourteenMuscle { .. } => i.force[6] + i.force[7],
+            };
+            assert!(
+                same(row.4, biclong),
+                "{} step {k}: BIClong force {} in the FMU, {biclong} from the core",
+                kind.label(),
+                row.4
             );
         }
 

@@ -3,10 +3,12 @@
 //! read from the FMU's `resources/` and tabulated over the elbow angle once at instantiate; this
 //! file is the variable table, the parameters and the state's numbers.
 //!
-//! The outputs are per muscle of the seven, so that 7M and 14M share one variable table: for
+//! The outputs are per muscle of the seven, so that 2M, 7M and 14M share one variable table: for
 //! 14M a muscle's force is the sum of its groups A and B, and its activation and compartments
-//! are the F0-weighted means φ·A + (1 − φ)·B (what the muscle as a whole shows, eq. 23). 2M is
-//! not served: its two lumped actuators are not the seven muscles.
+//! are the F0-weighted means φ·A + (1 − φ)·B (what the muscle as a whole shows, eq. 23); for 2M
+//! each muscle shows its group's (flexor or extensor) activation and compartments and the
+//! group's force shared in proportion to the muscles' F0 (the lumped F0 is their sum, §2.6.1),
+//! so that a group's muscle forces sum to the lumped actuator's.
 
 use std::path::Path;
 
@@ -15,8 +17,8 @@ use super::fmu_model::FmuModel;
 use super::resources::ResourceError;
 use super::variables::{Kind, TableError, Unit, VariableTable};
 use crate::elbow::{
-    ElbowArm, ElbowError, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B, ModelKind,
-    STATIC_HOLD_ANGLE_DEG, michaud2023_model,
+    ElbowArm, ElbowError, ElbowModel, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B,
+    ModelKind, STATIC_HOLD_ANGLE_DEG, michaud2023_model,
 };
 use crate::fatigue::{MuscleFatigue, ThreeCcr};
 use crate::load_sharing::Criterion;
@@ -33,9 +35,11 @@ pub const MAX_ANGLE: f64 = 2.269;
 /// Largest mass at the hand the input accepts (kg).
 pub const MAX_LOAD: f64 = 50.0;
 
-/// Which model (integer codes 1 = 7M, 2 = 14M; 0, 2M, is not served).
+/// Which model (integer codes 0 = 2M, 1 = 7M, 2 = 14M).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ElbowModelCode {
+    /// One flexor and one extensor, lumped from the seven muscles (§2.6.1).
+    Two,
     /// The seven MoBL-ARMS 41 muscles.
     #[default]
     Seven,
@@ -46,15 +50,15 @@ pub enum ElbowModelCode {
 /// The FMU's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameters {
-    /// 7M or 14M.
+    /// 2M, 7M or 14M.
     pub model: ElbowModelCode,
-    /// Load-sharing criterion; `None`: the paper's (Σ F² for 7M, eq. 24 for 14M).
+    /// Load-sharing criterion; `None`: the paper's (Σ F² for 2M and 7M, eq. 24 for 14M).
     pub criterion: Option<Criterion>,
-    /// 7M's fatigue rate F (1/s).
+    /// 2M's and 7M's fatigue rate F (1/s).
     pub fatigue_rate: f64,
-    /// 7M's recovery rate R (1/s).
+    /// 2M's and 7M's recovery rate R (1/s).
     pub recovery_rate: f64,
-    /// 7M's rest multiplier r (1).
+    /// 2M's and 7M's rest multiplier r (1).
     pub rest_multiplier: f64,
     /// Internal step (s).
     pub internal_step: f64,
@@ -135,6 +139,8 @@ pub struct Engine {
     stepper: ElbowStepper,
     names: Vec<String>,
     fraction_a: f64,
+    /// 2M: each muscle's actuator (0 flexor, 1 extensor) and its share of that actuator's F0.
+    groups: Vec<(usize, f64)>,
     state: State,
     outputs: Outputs,
 }
@@ -144,13 +150,9 @@ fn elbow_error(e: ElbowError) -> SimError {
 }
 
 impl Engine {
-    fn fourteen(&self) -> bool {
-        self.parameters.model == ElbowModelCode::Fourteen
-    }
-
     /// Evaluates the instant at the inputs and writes the outputs.
     fn evaluate(&mut self) -> Result<(), ElbowError> {
-        let fourteen = self.fourteen();
+        let model = self.parameters.model;
         let i = self
             .stepper
             .evaluate(self.inputs.angle_target, self.inputs.hand_load_mass)?;
@@ -161,17 +163,22 @@ impl Engine {
         let phi = self.fraction_a;
         for k in 0..self.names.len() {
             let slot = &mut o[MOMENTS + PER_MUSCLE * k..MOMENTS + PER_MUSCLE * (k + 1)];
-            let (force, a, c) = if fourteen {
-                let (ia, ib) = (2 * k, 2 * k + 1);
-                let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
-                let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
-                (
-                    i.force[ia] + i.force[ib],
-                    mix(i.activation[ia], i.activation[ib]),
-                    [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
-                )
-            } else {
-                (i.force[k], i.activation[k], i.compartments[k])
+            let (force, a, c) = match model {
+                ElbowModelCode::Fourteen => {
+                    let (ia, ib) = (2 * k, 2 * k + 1);
+                    let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
+                    let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
+                    (
+                        i.force[ia] + i.force[ib],
+                        mix(i.activation[ia], i.activation[ib]),
+                        [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
+                    )
+                }
+                ElbowModelCode::Seven => (i.force[k], i.activation[k], i.compartments[k]),
+                ElbowModelCode::Two => {
+                    let (g, share) = self.groups[k];
+                    (share * i.force[g], i.activation[g], i.compartments[g])
+                }
             };
             slot[0] = force;
             slot[1] = a;
@@ -211,18 +218,22 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("model"),
             s(
-                "Which model of Michaud et al. 2023: 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M \
-               (each muscle split into fibre groups A and B, eqs. 22-24); 2M is not served",
+                "Which model of Michaud et al. 2023: 0 2M (one flexor and one extensor lumped \
+               from the seven muscles; each muscle's outputs are its group's, the force shared \
+               by F0), 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M (each muscle split into \
+               fibre groups A and B, eqs. 22-24)",
             ),
             Kind::IntegerParameter {
-                min: 1,
+                min: 0,
                 max: 2,
                 get: |p: &Parameters| match p.model {
+                    ElbowModelCode::Two => 0,
                     ElbowModelCode::Seven => 1,
                     ElbowModelCode::Fourteen => 2,
                 },
                 set: |p: &mut Parameters, c: i32| {
                     p.model = match c {
+                        0 => ElbowModelCode::Two,
                         1 => ElbowModelCode::Seven,
                         2 => ElbowModelCode::Fourteen,
                         _ => return false,
@@ -234,7 +245,8 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("criterion"),
             s(
-                "Load-sharing criterion: -1 the paper's (sum F^2 for 7M, the fatigue-weighted eq. \
+                "Load-sharing criterion: -1 the paper's (sum F^2 for 2M and 7M, the \
+               fatigue-weighted eq. \
                24 for 14M), 0 min max(F/F_max), 1 sum F^2, 2 sum (F/F_max)^2, 3 fatigue-weighted \
                sum (F*F_i)^2",
             ),
@@ -256,7 +268,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("fatigue.F"),
             s(
-                "7M: fatigue rate F of every muscle's 3CCr, calibrated on the synthetic subject \
+                "2M and 7M: fatigue rate F of every actuator's 3CCr, calibrated on the synthetic subject \
                (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B",
             ),
             Kind::<ElbowFatigue>::real_parameter(
@@ -269,7 +281,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         ),
         (
             s("fatigue.R"),
-            s("7M: recovery rate R of every muscle's 3CCr [1/s]"),
+            s("2M and 7M: recovery rate R of every actuator's 3CCr [1/s]"),
             Kind::<ElbowFatigue>::real_parameter(
                 Unit::PerSecond,
                 1e-6,
@@ -281,7 +293,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("fatigue.r"),
             s(
-                "7M: rest multiplier r of every muscle's 3CCr (recovery r*R while the target load \
+                "2M and 7M: rest multiplier r of every actuator's 3CCr (recovery r*R while the target load \
                is 0) [1]",
             ),
             Kind::<ElbowFatigue>::real_parameter(
@@ -363,12 +375,17 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         let at = MOMENTS + PER_MUSCLE * k;
         rows.push((
             format!("{name}.force"),
-            format!("Force of {name} from load sharing (14M: groups A + B) [N]"),
+            format!(
+                "Force of {name} from load sharing (14M: groups A + B; 2M: its group's, \
+                 shared by F0) [N]"
+            ),
             output(Unit::Newton, Some(0.0), None, at),
         ));
         rows.push((
             format!("{name}.activation"),
-            format!("Activation of {name}, relative to the fresh muscle (eq. 8) [1]"),
+            format!(
+                "Activation of {name}, relative to the fresh muscle (eq. 8) (2M: its group's) [1]"
+            ),
             output(Unit::One, None, None, at + 1),
         ));
         for (j, (c, what)) in [("MA", "active"), ("MR", "resting"), ("MF", "fatigued")]
@@ -377,7 +394,10 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         {
             rows.push((
                 format!("{name}.{c}"),
-                format!("3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B) [1]"),
+                format!(
+                    "3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B; 2M: its \
+                     group's) [1]"
+                ),
                 output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
             ));
         }
@@ -391,6 +411,37 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len()),
     ));
     rows
+}
+
+/// For 2M, each muscle's lumped actuator (0 the flexor, 1 the extensor, in the order of
+/// [`crate::elbow::lump_two_muscle_by`]) and its share of that actuator's F0 (k2 scales every F0
+/// alike, so the model file's F0 give the shares).
+fn two_muscle_groups(arm: &ElbowArm, model: &ElbowModel) -> Vec<(usize, f64)> {
+    let f0: Vec<f64> = arm
+        .model()
+        .muscles
+        .iter()
+        .map(|m| m.max_isometric_force)
+        .collect();
+    let total = |flexor: bool| -> f64 {
+        f0.iter()
+            .zip(&model.flexor)
+            .filter(|(_, f)| **f == flexor)
+            .map(|(x, _)| x)
+            .sum()
+    };
+    let (flexors, extensors) = (total(true), total(false));
+    let has_flexor = flexors > 0.0;
+    f0.iter()
+        .zip(&model.flexor)
+        .map(|(&x, &flexor)| {
+            if flexor {
+                (0, x / flexors)
+            } else {
+                (usize::from(has_flexor), x / extensors)
+            }
+        })
+        .collect()
 }
 
 /// The MoBL-ARMS 41 file the FMU carries in `resources/`.
@@ -441,7 +492,7 @@ impl FmuModel for ElbowFatigue {
 
     fn description(data_name: &str) -> String {
         format!(
-            "Fatigable elbow of Michaud et al. 2023 (7M or 14M, arm model: {data_name}): a load \
+            "Fatigable elbow of Michaud et al. 2023 (2M, 7M or 14M, arm model: {data_name}): a load \
              held at the hand at a set elbow angle, muscle forces and activations by static \
              optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
         )
@@ -492,6 +543,7 @@ not an output. Outputs are those of the FMU's time.</p>
             parameters.rest_multiplier,
         );
         let kind = match parameters.model {
+            ElbowModelCode::Two => ModelKind::TwoMuscle,
             ElbowModelCode::Seven => ModelKind::SevenMuscle,
             ElbowModelCode::Fourteen => ModelKind::FourteenMuscle {
                 fraction_a: MICHAUD_2023_GROUP_B.0,
@@ -499,6 +551,7 @@ not an output. Outputs are those of the FMU's time.</p>
         };
         let model = michaud2023_model(&mut arm, kind, fatigue, parameters.criterion)
             .map_err(elbow_error)?;
+        let groups = two_muscle_groups(&data.arm, &model);
         let inputs = Inputs::default();
         let stepper = ElbowStepper::new(arm, model, inputs.angle_target, inputs.hand_load_mass)
             .map_err(elbow_error)?;
@@ -509,6 +562,7 @@ not an output. Outputs are those of the FMU's time.</p>
             stepper,
             names: data.names.clone(),
             fraction_a: MICHAUD_2023_GROUP_B.0,
+            groups,
             state: State {
                 time: start_time,
                 fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_act],
