@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ElbowFatigue"
-  guid="{0fad9dca-2dce-e9c5-e45c-823b39f5aa0f}"
+  guid="{9dfc432e-22c2-347e-847e-134d4c96c696}"
   description="Fatigable elbow of Michaud et al. 2023 (2M, 7M or 14M, arm model: Right): a load held at the hand at a set elbow angle, muscle forces and activations by static optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
   version="0.1.0"
   license="Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS 41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see resources/LICENSE-BSD-3-Clause-NonCommercial.txt"
@@ -239,7 +239,31 @@
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="task_failed" valueReference="46" description="The available maximum elbow moment is below the required one: the static hold&apos;s failure (Michaud et al. 2023 sec. 3.1)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="elbow.reaction.force.x" valueReference="46" description="Elbow (humero-ulnar joint) reaction: force of the humerus on the forearm, x of the humerus&apos;s axes (MoBL-ARMS 41 humerus frame: y along the upper arm toward the shoulder, so -y presses the joint; at the paper&apos;s posture x is up, z horizontal), balancing the forearm&apos;s and hand&apos;s weight, the hand load and the muscle forces along the model&apos;s paths [N]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="elbow.reaction.force.y" valueReference="47" description="Elbow (humero-ulnar joint) reaction: force of the humerus on the forearm, y of the humerus&apos;s axes (MoBL-ARMS 41 humerus frame: y along the upper arm toward the shoulder, so -y presses the joint; at the paper&apos;s posture x is up, z horizontal), balancing the forearm&apos;s and hand&apos;s weight, the hand load and the muscle forces along the model&apos;s paths [N]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="elbow.reaction.force.z" valueReference="48" description="Elbow (humero-ulnar joint) reaction: force of the humerus on the forearm, z of the humerus&apos;s axes (MoBL-ARMS 41 humerus frame: y along the upper arm toward the shoulder, so -y presses the joint; at the paper&apos;s posture x is up, z horizontal), balancing the forearm&apos;s and hand&apos;s weight, the hand load and the muscle forces along the model&apos;s paths [N]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="elbow.reaction.moment.x" valueReference="49" description="Elbow reaction: moment of the humerus on the forearm about the joint centre, x of the humerus&apos;s axes; its part about the flexion axis is what the muscle forces along the model&apos;s paths leave unbalanced (the reserve, and the calibrated moment arms&apos; difference from the paths&apos;) [N.m]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="elbow.reaction.moment.y" valueReference="50" description="Elbow reaction: moment of the humerus on the forearm about the joint centre, y of the humerus&apos;s axes; its part about the flexion axis is what the muscle forces along the model&apos;s paths leave unbalanced (the reserve, and the calibrated moment arms&apos; difference from the paths&apos;) [N.m]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="elbow.reaction.moment.z" valueReference="51" description="Elbow reaction: moment of the humerus on the forearm about the joint centre, z of the humerus&apos;s axes; its part about the flexion axis is what the muscle forces along the model&apos;s paths leave unbalanced (the reserve, and the calibrated moment arms&apos; difference from the paths&apos;) [N.m]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="task_failed" valueReference="52" description="The available maximum elbow moment is below the required one: the static hold&apos;s failure (Michaud et al. 2023 sec. 3.1)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -284,6 +308,12 @@
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9" dependencies="1 2 3 4 5 6 7 8"/>
@@ -325,6 +355,12 @@
       <Unknown index="45" dependencies="1 2 3 4 5 6 7 8"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -143,6 +143,13 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
             inst.do_step(k as f64 * H, H, true).unwrap();
             rows.push(read(&import, &mut inst));
         }
+        let names: Vec<String> = ["force", "moment"]
+            .iter()
+            .flat_map(|q| ["x", "y", "z"].map(|a| format!("elbow.reaction.{q}.{a}")))
+            .collect();
+        let vrs: Vec<u32> = names.iter().map(|n| vr(&import, n)).collect();
+        let mut y = vec![f64::NAN; 6];
+        inst.get_real(&vrs, &mut y).unwrap();
         // A saved state replays the same steps, bit for bit.
         inst.set_fmu_state(saved.as_ref().unwrap()).ok().unwrap();
         for k in 2000..2100 {
@@ -193,6 +200,23 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
                 row.4
             );
         }
+
+        // The elbow reaction of the last step is the core's.
+        let r = core.last().reaction;
+        let want: Vec<f64> = r.force.iter().chain(r.moment.iter()).copied().collect();
+        for (name, (a, b)) in names.iter().zip(y.iter().zip(&want)) {
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                "{}: {name} {a} in the FMU, {b} from the core",
+                kind.label()
+            );
+        }
+        println!(
+            "{}: elbow reaction at 60 s, humerus axes: force {:.2?} N, moment {:.3?} N·m",
+            kind.label(),
+            &y[..3],
+            &y[3..]
+        );
 
         let first = rows[0];
         let last = rows[STEPS];

@@ -7,7 +7,10 @@ use nalgebra::Vector3;
 use super::actuator::Actuator;
 use super::error::ElbowError;
 use super::static_hold::available_moment;
-use crate::dynamics::{BaseMotion, DynamicsWorkspace, forward_kinematics_positions, rnea};
+use crate::dynamics::{
+    BaseMotion, DynamicsWorkspace, FreeForces, JointReaction, forward_kinematics_positions,
+    joint_reactions, rnea,
+};
 use crate::model::Model;
 use crate::model::elbow::{ArmPosture, ELBOW_FLEXION, mobl_elbow, mobl_elbow_from};
 use crate::muscle::hill::HillMuscle;
@@ -22,6 +25,47 @@ pub const DUMBBELL_SHARE_OF_MVC: f64 = 0.65;
 
 /// The body whose centre of mass carries the dumbbell (the paper's Fig. 2).
 const HAND: &str = "hand";
+
+/// The load the humerus exerts on the forearm through the elbow (humero-ulnar) joint, the joint
+/// whose coordinate is elbow flexion: OpenSim's JointReaction on that joint, in the humerus's
+/// axes, about the joint's centre (the origin of its child frame on the ulna). It balances the
+/// forearm's and hand's weight, the load at the hand and the muscle forces on the forearm's bodies
+/// (along the model file's paths). The moment's component about the flexion axis is the moment
+/// the muscles' forces along those paths leave unbalanced (the reserve's, and what the
+/// calibrated moment arms of eq. 14 differ from the paths').
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ElbowReaction {
+    /// Force on the forearm, humerus axes (N).
+    pub force: Vector3<f64>,
+    /// Moment on the forearm about the joint centre, humerus axes (N·m).
+    pub moment: Vector3<f64>,
+}
+
+impl ElbowReaction {
+    fn of(r: &JointReaction) -> Self {
+        ElbowReaction {
+            force: r.force_in_parent,
+            moment: r.moment_in_parent,
+        }
+    }
+
+    fn add_scaled(&mut self, other: &ElbowReaction, k: f64) {
+        self.force += other.force * k;
+        self.moment += other.moment * k;
+    }
+}
+
+/// The elbow reaction's parts at one table node: it is linear in the load and in the muscle
+/// tensions, so the reaction is `gravity + load·per_kg + Σ tension_i·per_newton[i]`.
+#[derive(Debug, Clone)]
+struct ReactionNode {
+    /// The forearm's and hand's own weight (N, N·m).
+    gravity: ElbowReaction,
+    /// Per kilogram at the hand's centre of mass ((N, N·m)/kg).
+    per_kg: ElbowReaction,
+    /// Per newton of each muscle's tension, no gravity ((N, N·m)/N).
+    per_newton: Vec<ElbowReaction>,
+}
 
 /// Largest elbow flexion of the model (rad) (MoBL-ARMS 41's range).
 const MAX_FLEXION: f64 = 2.269;
@@ -66,6 +110,12 @@ pub struct ElbowArm {
     zero: Vec<f64>,
     tau: Vec<f64>,
     table: Option<PathTable>,
+    /// The elbow joint (whose coordinate is elbow flexion) and the hand body.
+    elbow_joint: usize,
+    hand: usize,
+    /// Reactions of every joint and body wrenches, scratch of [`ElbowArm::reaction`].
+    reactions: Vec<JointReaction>,
+    wrench: Vec<SpatialForce>,
 }
 
 /// Musculotendon lengths and moment arms tabulated over elbow flexion, for the curls: the path
@@ -78,14 +128,34 @@ struct PathTable {
     step: f64,
     /// Per node: (lengths, moment arms) of every muscle.
     nodes: Vec<(Vec<f64>, Vec<f64>)>,
+    /// Per node, the elbow reaction's parts; linear between nodes.
+    reactions: Vec<ReactionNode>,
 }
 
 impl PathTable {
-    fn lookup(&self, angle: f64, muscle: usize) -> (f64, f64) {
+    /// The node below `angle` and the fraction of the step past it.
+    fn bracket(&self, angle: f64) -> (usize, f64) {
         let last = self.nodes.len() - 1;
         let x = (angle / self.step).clamp(0.0, last as f64);
         let k = (x.floor() as usize).min(last - 1);
-        let t = x - k as f64;
+        (k, x - k as f64)
+    }
+
+    fn reaction(&self, angle: f64, load: f64, tension: &[f64]) -> ElbowReaction {
+        let (k, t) = self.bracket(angle);
+        let mut r = ElbowReaction::default();
+        for (node, w) in [(&self.reactions[k], 1.0 - t), (&self.reactions[k + 1], t)] {
+            r.add_scaled(&node.gravity, w);
+            r.add_scaled(&node.per_kg, w * load);
+            for (u, &f) in node.per_newton.iter().zip(tension) {
+                r.add_scaled(u, w * f);
+            }
+        }
+        r
+    }
+
+    fn lookup(&self, angle: f64, muscle: usize) -> (f64, f64) {
+        let (k, t) = self.bracket(angle);
         let h = self.step;
         let (l0, r0) = (self.nodes[k].0[muscle], self.nodes[k].1[muscle]);
         let (l1, r1) = (self.nodes[k + 1].0[muscle], self.nodes[k + 1].1[muscle]);
@@ -134,10 +204,18 @@ impl ElbowArm {
                 what: "coordinate",
                 name: ELBOW_FLEXION.to_string(),
             })?;
-        model.body_index(HAND).ok_or_else(|| ElbowError::Missing {
+        let hand = model.body_index(HAND).ok_or_else(|| ElbowError::Missing {
             what: "body",
             name: HAND.to_string(),
         })?;
+        let elbow_joint = model
+            .joints
+            .iter()
+            .position(|j| j.coordinates.contains(&elbow))
+            .ok_or_else(|| ElbowError::Missing {
+                what: "joint of coordinate",
+                name: ELBOW_FLEXION.to_string(),
+            })?;
         let ws = DynamicsWorkspace::new(&model)?;
         let pws = PathWorkspace::new(&model, &ws, None)?;
         let hill = model
@@ -149,7 +227,6 @@ impl ElbowArm {
         let n = q.len();
         Ok(ElbowArm {
             model,
-            ws,
             pws,
             loaded: None,
             hill,
@@ -158,6 +235,11 @@ impl ElbowArm {
             zero: vec![0.0; n],
             tau: vec![0.0; n],
             table: None,
+            elbow_joint,
+            hand,
+            reactions: vec![JointReaction::default(); ws.joints.len()],
+            wrench: vec![SpatialForce::zero(); ws.n_bodies()],
+            ws,
         })
     }
 
@@ -176,15 +258,114 @@ impl ElbowArm {
         let n = (MAX_FLEXION / step).ceil() as usize;
         let step = MAX_FLEXION / n as f64;
         let mut nodes = Vec::with_capacity(n + 1);
+        let mut reactions = Vec::with_capacity(n + 1);
+        let m = self.hill.len();
         for k in 0..=n {
             let s = self.state(k as f64 * step, 0.0, 0.0)?;
             nodes.push((
                 s.muscles.iter().map(|a| a.length).collect(),
                 s.muscles.iter().map(|a| a.moment_arm).collect(),
             ));
+            // `state` left the paths' unit wrenches at this node.
+            let mut unit = vec![0.0; m];
+            let gravity = self.reaction_on_paths(true, 0.0, &unit)?;
+            let per_kg = self.reaction_on_paths(false, 1.0, &unit)?;
+            let mut per_newton = Vec::with_capacity(m);
+            for i in 0..m {
+                unit[i] = 1.0;
+                per_newton.push(self.reaction_on_paths(false, 0.0, &unit)?);
+                unit[i] = 0.0;
+            }
+            reactions.push(ReactionNode {
+                gravity,
+                per_kg,
+                per_newton,
+            });
         }
-        self.table = Some(PathTable { step, nodes });
+        self.table = Some(PathTable {
+            step,
+            nodes,
+            reactions,
+        });
         Ok(())
+    }
+
+    /// The elbow reaction at rest at flexion `angle` (rad) with `load` (kg) at the hand's centre
+    /// of mass and muscle `i` pulling with `tension[i]` (N) along its path (the seven muscles, in
+    /// the model's order). From the table when the arm is tabulated (linear between nodes), else
+    /// from the path model and the multibody dynamics.
+    pub fn reaction(
+        &mut self,
+        angle: f64,
+        load: f64,
+        tension: &[f64],
+    ) -> Result<ElbowReaction, ElbowError> {
+        check_angle(angle)?;
+        if !(load.is_finite() && load >= 0.0) {
+            return Err(ElbowError::Setting {
+                name: "hand load (kg)",
+                value: load,
+                range: "[0, inf)",
+            });
+        }
+        if tension.len() != self.hill.len() {
+            return Err(ElbowError::Setting {
+                name: "number of muscle tensions",
+                value: tension.len() as f64,
+                range: "one per muscle of the model",
+            });
+        }
+        if let Some(table) = &self.table {
+            return Ok(table.reaction(angle, load, tension));
+        }
+        self.q[self.elbow] = angle;
+        muscle_paths(
+            &self.model,
+            &self.q,
+            &self.zero,
+            &mut self.ws,
+            &mut self.pws,
+        )?;
+        self.reaction_on_paths(true, load, tension)
+    }
+
+    /// The elbow reaction at rest at the pose of the last path evaluation, with the model's
+    /// gravity on the bodies if `gravity`, `load` (kg) at the hand's centre of mass (under the
+    /// model's gravity either way) and the muscle tensions (N) along the evaluated paths.
+    fn reaction_on_paths(
+        &mut self,
+        gravity: bool,
+        load: f64,
+        tension: &[f64],
+    ) -> Result<ElbowReaction, ElbowError> {
+        self.wrench.fill(SpatialForce::zero());
+        self.pws.add_muscle_wrenches(tension, &mut self.wrench)?;
+        if load != 0.0 {
+            forward_kinematics_positions(&self.model, &self.q, &mut self.ws)?;
+            let com =
+                self.ws.x_ground_body[self.hand].transform_point(&self.model.bodies[self.hand].com);
+            let w = SpatialForce::from_point_force(&com, &(self.model.gravity * load));
+            self.wrench[self.hand].angular += w.angular;
+            self.wrench[self.hand].linear += w.linear;
+        }
+        let g = if gravity {
+            self.model.gravity
+        } else {
+            Vector3::zeros()
+        };
+        joint_reactions(
+            &self.model,
+            &self.q,
+            &self.zero,
+            &self.zero,
+            &BaseMotion::at_rest(g),
+            Some(&self.wrench),
+            FreeForces::Recompute,
+            &mut self.ws,
+            &mut self.tau,
+            &mut self.reactions,
+        )?;
+        Ok(ElbowReaction::of(&self.reactions[self.elbow_joint]))
     }
 
     /// The model (the dumbbell not included).

@@ -31,7 +31,9 @@ mod subject;
 mod two_muscle;
 
 pub use actuator::Actuator;
-pub use arm::{ArmState, DUMBBELL_SHARE_OF_MVC, ElbowArm, ElbowAtAngle, STATIC_HOLD_ANGLE_DEG};
+pub use arm::{
+    ArmState, DUMBBELL_SHARE_OF_MVC, ElbowArm, ElbowAtAngle, ElbowReaction, STATIC_HOLD_ANGLE_DEG,
+};
 pub use error::ElbowError;
 pub use model::{ElbowModel, ModelKind, scaled_moment_arm, split_fibre_groups};
 pub use session::{

@@ -154,6 +154,41 @@ impl ElbowModel {
         })
     }
 
+    /// Each of the seven muscles' force (N) from the actuators' `force` (N, in
+    /// [`ElbowModel::actuators`] order), into `out`: 7M the same, 14M group A + group B, 2M the
+    /// lumped actuator's force shared among its muscles in proportion to their F0 (`muscles`,
+    /// the seven at the instant), so that a group's forces sum to its actuator's.
+    pub fn muscle_forces(&self, muscles: &[Actuator], force: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        match self.kind {
+            ModelKind::SevenMuscle => out.extend_from_slice(force),
+            ModelKind::FourteenMuscle { .. } => {
+                out.extend(force.chunks_exact(2).map(|ab| ab[0] + ab[1]));
+            }
+            ModelKind::TwoMuscle => {
+                let f0 = |flexor: bool| -> f64 {
+                    muscles
+                        .iter()
+                        .zip(&self.flexor)
+                        .filter(|(_, f)| **f == flexor)
+                        .map(|(m, _)| m.hill.max_isometric_force)
+                        .sum()
+                };
+                let (flexors, extensors) = (f0(true), f0(false));
+                // lump_two_muscle_by lists the flexor first, and only the groups present.
+                let extensor = usize::from(flexors > 0.0);
+                out.extend(muscles.iter().zip(&self.flexor).map(|(m, &flexor)| {
+                    let (group, total) = if flexor {
+                        (0, flexors)
+                    } else {
+                        (extensor, extensors)
+                    };
+                    force[group] * m.hill.max_isometric_force / total
+                }));
+            }
+        }
+    }
+
     /// Names of the actuators, in [`ElbowModel::actuators`] order.
     pub fn actuator_names(&self, muscle_names: &[String]) -> Vec<String> {
         match self.kind {

@@ -10,7 +10,7 @@
 //! The arm should be tabulated ([`ElbowArm::tabulate`]): then an instant costs microseconds,
 //! not the path model's milliseconds.
 
-use super::arm::ElbowArm;
+use super::arm::{ElbowArm, ElbowReaction};
 use super::error::ElbowError;
 use super::model::{ElbowModel, ModelKind};
 use super::static_hold::{available_moment, elbow_sharing};
@@ -35,6 +35,11 @@ pub struct ElbowInstant {
     pub reserve: f64,
     /// Actuator forces (N).
     pub force: Vec<f64>,
+    /// The seven muscles' forces (N) ([`ElbowModel::muscle_forces`]).
+    pub muscle_force: Vec<f64>,
+    /// The elbow joint's reaction with those forces along the model's paths, the forearm's and
+    /// hand's weight and the load.
+    pub reaction: ElbowReaction,
     /// Activations (1), relative to the fresh actuator.
     pub activation: Vec<f64>,
     /// MA, MR, MF per actuator (1), before this instant's step.
@@ -146,6 +151,9 @@ impl ElbowStepper {
         last.reserve = solution.reserve[0];
         last.force.clear();
         last.force.extend(solution.force.iter().copied());
+        self.model
+            .muscle_forces(&state.muscles, &last.force, &mut last.muscle_force);
+        last.reaction = self.arm.reaction(angle, load, &last.muscle_force)?;
         last.activation.clear();
         last.activation.extend(
             self.bounds

@@ -97,13 +97,16 @@ impl Default for Inputs {
 }
 
 /// The outputs as one flat buffer, offsets given by the table's rows: required, available and
-/// reserve moments, then force, activation, MA, MR, MF of each muscle, then `task_failed` (1, 0).
+/// reserve moments, then force, activation, MA, MR, MF of each muscle, then the elbow reaction's
+/// force and moment (x, y, z each, humerus axes), then `task_failed` (1, 0).
 pub type Outputs = Vec<f64>;
 
 /// Numbers per muscle in [`Outputs`].
 const PER_MUSCLE: usize = 5;
 /// Moments before the muscles in [`Outputs`].
 const MOMENTS: usize = 3;
+/// The elbow reaction's force and moment after the muscles in [`Outputs`].
+const REACTION: usize = 6;
 
 /// Time (s) and each actuator's [`MuscleFatigue::write_values`].
 #[derive(Debug, Clone, PartialEq)]
@@ -139,8 +142,8 @@ pub struct Engine {
     stepper: ElbowStepper,
     names: Vec<String>,
     fraction_a: f64,
-    /// 2M: each muscle's actuator (0 flexor, 1 extensor) and its share of that actuator's F0.
-    groups: Vec<(usize, f64)>,
+    /// 2M: each muscle's actuator (0 flexor, 1 extensor).
+    groups: Vec<usize>,
     state: State,
     outputs: Outputs,
 }
@@ -169,21 +172,25 @@ impl Engine {
                     let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
                     let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
                     (
-                        i.force[ia] + i.force[ib],
+                        i.muscle_force[k],
                         mix(i.activation[ia], i.activation[ib]),
                         [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
                     )
                 }
-                ElbowModelCode::Seven => (i.force[k], i.activation[k], i.compartments[k]),
+                ElbowModelCode::Seven => (i.muscle_force[k], i.activation[k], i.compartments[k]),
                 ElbowModelCode::Two => {
-                    let (g, share) = self.groups[k];
-                    (share * i.force[g], i.activation[g], i.compartments[g])
+                    let g = self.groups[k];
+                    (i.muscle_force[k], i.activation[g], i.compartments[g])
                 }
             };
             slot[0] = force;
             slot[1] = a;
             slot[2..5].copy_from_slice(&c);
         }
+        let at = MOMENTS + PER_MUSCLE * self.names.len();
+        let r = &i.reaction;
+        o[at..at + 3].copy_from_slice(r.force.as_slice());
+        o[at + 3..at + 6].copy_from_slice(r.moment.as_slice());
         let last = o.len() - 1;
         o[last] = f64::from(u8::from(i.failed()));
         Ok(())
@@ -402,45 +409,51 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
             ));
         }
     }
+    let at = MOMENTS + PER_MUSCLE * names.len();
+    for (j, axis) in ["x", "y", "z"].iter().enumerate() {
+        rows.push((
+            format!("elbow.reaction.force.{axis}"),
+            format!(
+                "Elbow (humero-ulnar joint) reaction: force of the humerus on the forearm, \
+                 {axis} of the humerus's axes (MoBL-ARMS 41 humerus frame: y along the upper \
+                 arm toward the shoulder, so -y presses the joint; at the paper's posture x is \
+                 up, z horizontal), balancing the forearm's and hand's weight, the hand load \
+                 and the muscle forces along the model's paths [N]"
+            ),
+            output(Unit::Newton, None, None, at + j),
+        ));
+    }
+    for (j, axis) in ["x", "y", "z"].iter().enumerate() {
+        rows.push((
+            format!("elbow.reaction.moment.{axis}"),
+            format!(
+                "Elbow reaction: moment of the humerus on the forearm about the joint centre, \
+                 {axis} of the humerus's axes; its part about the flexion axis is what the \
+                 muscle forces along the model's paths leave unbalanced (the reserve, and the \
+                 calibrated moment arms' difference from the paths') [N.m]"
+            ),
+            output(Unit::NewtonMetre, None, None, at + 3 + j),
+        ));
+    }
     rows.push((
         s("task_failed"),
         s(
             "The available maximum elbow moment is below the required one: the static hold's \
            failure (Michaud et al. 2023 sec. 3.1)",
         ),
-        Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len()),
+        Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len() + REACTION),
     ));
     rows
 }
 
-/// For 2M, each muscle's lumped actuator (0 the flexor, 1 the extensor, in the order of
-/// [`crate::elbow::lump_two_muscle_by`]) and its share of that actuator's F0 (k2 scales every F0
-/// alike, so the model file's F0 give the shares).
-fn two_muscle_groups(arm: &ElbowArm, model: &ElbowModel) -> Vec<(usize, f64)> {
-    let f0: Vec<f64> = arm
-        .model()
-        .muscles
+/// For 2M, each muscle's lumped actuator: 0 the flexor, 1 the extensor (the order of
+/// [`crate::elbow::lump_two_muscle_by`], which lists only the groups present).
+fn two_muscle_groups(model: &ElbowModel) -> Vec<usize> {
+    let has_flexor = model.flexor.iter().any(|f| *f);
+    model
+        .flexor
         .iter()
-        .map(|m| m.max_isometric_force)
-        .collect();
-    let total = |flexor: bool| -> f64 {
-        f0.iter()
-            .zip(&model.flexor)
-            .filter(|(_, f)| **f == flexor)
-            .map(|(x, _)| x)
-            .sum()
-    };
-    let (flexors, extensors) = (total(true), total(false));
-    let has_flexor = flexors > 0.0;
-    f0.iter()
-        .zip(&model.flexor)
-        .map(|(&x, &flexor)| {
-            if flexor {
-                (0, x / flexors)
-            } else {
-                (usize::from(has_flexor), x / extensors)
-            }
-        })
+        .map(|&flexor| if flexor { 0 } else { usize::from(has_flexor) })
         .collect()
 }
 
@@ -516,8 +529,8 @@ internal step the elbow is at <code>elbow.angle_target</code> with <code>hand_lo
 the hand's centre of mass; the required moment is inverse dynamics at rest, the muscle forces
 come from static optimisation with each muscle's force bounds reduced by its 3CCr capacity, and
 the fatigue is advanced over the step with the activations as target loads. Defaults: the
-calibration on the project's synthetic subject (docs/elbow.md). The elbow's reaction force is
-not an output. Outputs are those of the FMU's time.</p>
+calibration on the project's synthetic subject (docs/elbow.md). The elbow reaction is the
+humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs are those of the FMU's time.</p>
 <h2>Variables</h2>
 <table>
 <tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>min</th><th>max</th><th>start</th><th>description</th></tr>
@@ -551,7 +564,7 @@ not an output. Outputs are those of the FMU's time.</p>
         };
         let model = michaud2023_model(&mut arm, kind, fatigue, parameters.criterion)
             .map_err(elbow_error)?;
-        let groups = two_muscle_groups(&data.arm, &model);
+        let groups = two_muscle_groups(&model);
         let inputs = Inputs::default();
         let stepper = ElbowStepper::new(arm, model, inputs.angle_target, inputs.hand_load_mass)
             .map_err(elbow_error)?;
@@ -567,7 +580,7 @@ not an output. Outputs are those of the FMU's time.</p>
                 time: start_time,
                 fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_act],
             },
-            outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + 1],
+            outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + REACTION + 1],
         };
         engine.evaluate().map_err(elbow_error)?;
         engine.write_state()?;
