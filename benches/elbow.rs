@@ -1,4 +1,4 @@
-//! One elbow step of Michaud et al. 2023 (7M and 2M, fatigue on) with its real-time factor at
+//! One elbow step of Michaud et al. 2023 (14M, 7M and 2M, fatigue on) with its real-time factor at
 //! 1 kHz, beside OpenSim 4.6's StaticOptimization on arm26 run from the same process
 //! (`benches/opensim_so.py --model arm26`, in the test venv).
 //!
@@ -15,7 +15,7 @@
 //!
 //! `cargo bench --bench elbow` (`-- --no-opensim` to skip the peers; `-- --seconds S` for the
 //! simulated hold, default 20 s; `-- --paths-only` for one sweep of the reduced path evaluation,
-//! to profile). Wall-clock times on a shared machine: the bench prints the
+//! to profile; `-- --hold-only 2M|7M|14M` for one timed hold alone, to profile). Wall-clock times on a shared machine: the bench prints the
 //! median and the best of several repeats.
 
 use std::path::Path;
@@ -24,9 +24,10 @@ use std::time::Instant;
 
 use aviator_neck::dynamics::{Coupling, CouplingMode, DynamicsWorkspace};
 use aviator_neck::elbow::{
-    Actuator, DUMBBELL_SHARE_OF_MVC, ElbowAtAngle, HoldSettings, STATIC_HOLD_ANGLE_DEG,
-    lump_two_muscle, static_hold,
+    Actuator, DUMBBELL_SHARE_OF_MVC, ElbowAtAngle, HoldSettings, MICHAUD_2023_GROUP_B,
+    STATIC_HOLD_ANGLE_DEG, lump_two_muscle, split_fibre_groups, static_hold,
 };
+use aviator_neck::fatigue::FatigueModel;
 use aviator_neck::fatigue::presets::find_preset;
 use aviator_neck::load_sharing::Criterion;
 use aviator_neck::model::elbow::{ELBOW_FLEXION, mobl_elbow};
@@ -41,21 +42,70 @@ fn repeat(mut f: impl FnMut() -> f64) -> (f64, f64) {
     (t[REPEATS / 2], t[0])
 }
 
-/// Seconds per 1 ms step of the static hold of `actuators` over `seconds` of simulated time.
-fn hold_step(actuators: &[Actuator], required: f64, seconds: f64) -> f64 {
-    let preset = find_preset("rakshit-2021-elbow-flexor-male").expect("preset");
+/// One of the bench's models at the hold: its actuators, fatigue models and criterion.
+struct BenchModel {
+    label: &'static str,
+    actuators: Vec<Actuator>,
+    fatigue: Vec<FatigueModel>,
+    criterion: Criterion,
+}
+
+/// 14M, 7M and 2M on the file's seven muscles at 50° (k1 and k2 not applied): 2M and 7M with
+/// Rakshit et al.'s male elbow-flexor 3CCr and Σ F²; 14M with the paper's group A, group B with
+/// the fitted F_B and r_B, φ of the calibration, and eq. 24.
+fn bench_models(seven: &[Actuator]) -> Vec<BenchModel> {
+    let preset = find_preset("rakshit-2021-elbow-flexor-male")
+        .expect("preset")
+        .model;
+    let group = |name: &str| find_preset(name).expect("preset").model;
+    let (phi, f_b, r_b) = MICHAUD_2023_GROUP_B;
+    let a = group("michaud-2023-group-a");
+    let b = match group("michaud-2023-group-b") {
+        FatigueModel::ThreeCcr(mut p) => {
+            p.base.fatigue_rate = f_b;
+            p.rest_multiplier = r_b;
+            FatigueModel::ThreeCcr(p)
+        }
+        _ => panic!("group B is a 3CCr preset"),
+    };
+    let two = lump_two_muscle(seven);
+    vec![
+        BenchModel {
+            label: "14M",
+            actuators: split_fibre_groups(seven, phi),
+            fatigue: (0..seven.len()).flat_map(|_| [a, b]).collect(),
+            criterion: Criterion::FatigueWeighted,
+        },
+        BenchModel {
+            label: "7M",
+            actuators: seven.to_vec(),
+            fatigue: vec![preset; seven.len()],
+            criterion: Criterion::SumForceSquared,
+        },
+        BenchModel {
+            label: "2M",
+            fatigue: vec![preset; two.len()],
+            actuators: two,
+            criterion: Criterion::SumForceSquared,
+        },
+    ]
+}
+
+/// Seconds per 1 ms step of the static hold of `m` against `required` (N·m) over `seconds` of
+/// simulated time.
+fn hold_step(m: &BenchModel, required: f64, seconds: f64) -> f64 {
     let settings = HoldSettings {
         dt: 1e-3,
         max_time: seconds,
-        criterion: Criterion::SumForceSquared,
+        criterion: m.criterion,
     };
-    let fatigue = vec![preset.model; actuators.len()];
     let start = Instant::now();
-    let run = static_hold(actuators, &fatigue, required, &settings).expect("hold");
+    let run = static_hold(&m.actuators, &m.fatigue, required, &settings).expect("hold");
     let elapsed = start.elapsed().as_secs_f64();
     assert!(
         run.failure_time.is_none(),
-        "the timed hold must not fail early"
+        "{}: the timed hold must not fail early",
+        m.label
     );
     elapsed / run.samples.len() as f64
 }
@@ -143,22 +193,39 @@ fn main() {
         return;
     }
     let arm = ElbowAtAngle::mobl(STATIC_HOLD_ANGLE_DEG.to_radians()).expect("7M at 50°");
-    let seven = arm.muscles.clone();
-    let two = lump_two_muscle(&seven);
+    let models = bench_models(&arm.muscles);
+    let required = |m: &BenchModel| {
+        let mass = arm
+            .dumbbell_mass(&m.actuators, DUMBBELL_SHARE_OF_MVC)
+            .expect("dumbbell");
+        arm.required_moment(mass)
+    };
+    if let Some(label) = args
+        .iter()
+        .position(|a| a == "--hold-only")
+        .and_then(|i| args.get(i + 1))
+    {
+        // One hold alone, for callgrind (docs/elbow-bench.md).
+        let m = models
+            .iter()
+            .find(|m| m.label == label)
+            .expect("--hold-only 2M|7M|14M");
+        let step = hold_step(m, required(m), seconds);
+        println!("{label} hold step: {:.3} µs", step * 1e6);
+        return;
+    }
     println!("elbow step at 1 kHz, fatigue on (3CCr), static hold at {STATIC_HOLD_ANGLE_DEG}°:");
     let mut step_7m = 0.0;
-    for (label, actuators) in [("7M", &seven), ("2M", &two)] {
-        let mass = arm
-            .dumbbell_mass(actuators, DUMBBELL_SHARE_OF_MVC)
-            .expect("dumbbell");
-        let required = arm.required_moment(mass);
-        let (median, best) = repeat(|| hold_step(actuators, required, seconds));
-        if label == "7M" {
+    for m in &models {
+        let required = required(m);
+        let (median, best) = repeat(|| hold_step(m, required, seconds));
+        if m.label == "7M" {
             step_7m = median;
         }
         println!(
-            "  {label} hold step: median {:.3} µs, best {:.3} µs; real-time factor {:.0}× \
+            "  {} hold step: median {:.3} µs, best {:.3} µs; real-time factor {:.0}× \
              (median), {:.0}× (best)",
+            m.label,
             median * 1e6,
             best * 1e6,
             1e-3 / median,

@@ -6,6 +6,7 @@
 //!
 //! * [`Actuator`]: one muscle (or a lumped or fibre-group actuator) at one instant;
 //! * [`ElbowArm`], [`ElbowAtAngle`]: the arm at any angle, or frozen at one;
+//! * [`OneRowSharing`]: static optimisation over the one elbow row in closed form;
 //! * [`ElbowModel`]: 2M, 7M or 14M with k1 (eq. 14) and k2 (eq. 16), and its fatigue models;
 //! * [`calibration`]: k1, k2, and (tools feature) group B's fit;
 //! * [`SyntheticSubject`]: the subject of `data/subjects/michaud2023-synthetic/`;
@@ -22,6 +23,7 @@ mod arm;
 pub mod calibration;
 mod error;
 mod model;
+mod one_row_sharing;
 mod session;
 mod static_hold;
 mod stepper;
@@ -36,11 +38,13 @@ pub use arm::{
 };
 pub use error::ElbowError;
 pub use model::{ElbowModel, ModelKind, scaled_moment_arm, split_fibre_groups};
+pub use one_row_sharing::OneRowSharing;
 pub use session::{
     SessionPhase, SessionProtocol, SessionRun, SessionSample, SessionSettings, training_session,
 };
 pub use static_hold::{
-    HoldRun, HoldSample, HoldSettings, available_moment, fatigue_rate, static_hold,
+    ElbowSharing, HoldRun, HoldSample, HoldSettings, available_moment, elbow_sharing, fatigue_rate,
+    static_hold,
 };
 pub use stepper::{
     ElbowInstant, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B, MICHAUD_2023_K1_K2,

@@ -11,8 +11,9 @@ use std::path::Path;
 
 use super::actuator::Actuator;
 use super::error::ElbowError;
+use super::one_row_sharing::OneRowSharing;
 use crate::fatigue::{FatigueModel, MuscleFatigue};
-use crate::load_sharing::{Criterion, LoadSharing, Settings};
+use crate::load_sharing::{Criterion, LoadSharing, LoadSharingError, Problem, Settings, Solution};
 use crate::muscle::hill::ForceBounds;
 
 /// How the hold is run.
@@ -94,12 +95,64 @@ pub fn available_moment(actuators: &[Actuator], bounds: &[ForceBounds]) -> f64 {
         .sum()
 }
 
+/// `fresh` (the bounds of `actuator` at capacity 1) at fatigue capacity `capacity` (1), in
+/// [0, 1]: eqs. 6 and 21 as `HillMuscle::force_bounds` assembles them, without the curves again
+/// (the same numbers, bit for bit).
+fn with_capacity(
+    fresh: &ForceBounds,
+    actuator: &Actuator,
+    capacity: f64,
+) -> Result<ForceBounds, ElbowError> {
+    if !(0.0..=1.0).contains(&capacity) {
+        return Err(ElbowError::Setting {
+            name: "fatigue capacity",
+            value: capacity,
+            range: "[0, 1]",
+        });
+    }
+    let a_low = actuator.hill.minimum_activation.min(capacity);
+    Ok(ForceBounds {
+        active_max: fresh.active_max,
+        passive: fresh.passive,
+        f_min: fresh.passive + a_low * fresh.active_max,
+        f_max: fresh.passive + capacity * fresh.active_max,
+    })
+}
+
 /// The fatigue rate F of a 3CC/3CCr model (1/s), the weight of the paper's eq. 24 (1 otherwise).
 pub fn fatigue_rate(model: &FatigueModel) -> f64 {
     match model {
         FatigueModel::ThreeCc(p) => p.fatigue_rate,
         FatigueModel::ThreeCcr(p) => p.base.fatigue_rate,
         _ => 1.0,
+    }
+}
+
+/// The elbow row's load sharing: the closed form ([`OneRowSharing`]) for the least-squares
+/// criteria, the general solver for min–max.
+#[derive(Debug)]
+pub enum ElbowSharing {
+    /// Σ F², Σ (F/F_max)², eq. 24: the closed form.
+    OneRow(OneRowSharing),
+    /// Min–max effort: the general solver.
+    General(LoadSharing),
+}
+
+impl ElbowSharing {
+    /// The problem values, to overwrite before [`Self::solve`].
+    pub fn problem_mut(&mut self) -> &mut Problem {
+        match self {
+            ElbowSharing::OneRow(s) => s.problem_mut(),
+            ElbowSharing::General(s) => s.problem_mut(),
+        }
+    }
+
+    /// Solves the present problem.
+    pub fn solve(&mut self) -> Result<&Solution, LoadSharingError> {
+        match self {
+            ElbowSharing::OneRow(s) => s.solve(),
+            ElbowSharing::General(s) => s.solve(),
+        }
     }
 }
 
@@ -110,19 +163,20 @@ pub fn elbow_sharing(
     actuators: &[Actuator],
     fatigue: &[FatigueModel],
     criterion: Criterion,
-) -> Result<LoadSharing, ElbowError> {
+) -> Result<ElbowSharing, ElbowError> {
     let f0: Vec<f64> = actuators
         .iter()
         .map(|a| a.hill.max_isometric_force)
         .collect();
-    let mut sharing = LoadSharing::new(
-        1,
-        &f0,
-        Settings {
-            criterion,
-            ..Settings::default()
-        },
-    )?;
+    let settings = Settings {
+        criterion,
+        ..Settings::default()
+    };
+    let mut sharing = if criterion == Criterion::MinMaxEffort {
+        ElbowSharing::General(LoadSharing::new(1, &f0, settings)?)
+    } else {
+        ElbowSharing::OneRow(OneRowSharing::new(&f0, settings)?)
+    };
     for (i, m) in fatigue.iter().enumerate() {
         sharing.problem_mut().fatigue_rate[i] = fatigue_rate(m);
     }
@@ -171,13 +225,19 @@ pub fn static_hold(
         p.tau[0] = required;
     }
     let mut fatigue: Vec<MuscleFatigue> = models.iter().map(MuscleFatigue::rested).collect();
+    // The length and speed are fixed: f_L, f_V and f_PE are the fresh bounds', and only the
+    // capacity changes from step to step.
+    let fresh = actuators
+        .iter()
+        .map(|a| a.bounds(1.0))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut bounds = vec![ForceBounds::default(); n];
     let mut samples = Vec::new();
     let mut step = 0u64;
     loop {
         let time = step as f64 * settings.dt;
-        for ((b, a), m) in bounds.iter_mut().zip(actuators).zip(&fatigue) {
-            *b = a.bounds(m.capacity().clamp(0.0, 1.0))?;
+        for (((b, f), a), m) in bounds.iter_mut().zip(&fresh).zip(actuators).zip(&fatigue) {
+            *b = with_capacity(f, a, m.capacity().clamp(0.0, 1.0))?;
         }
         let available = available_moment(actuators, &bounds);
         let p = sharing.problem_mut();

@@ -13,10 +13,10 @@
 use super::arm::{ElbowArm, ElbowReaction};
 use super::error::ElbowError;
 use super::model::{ElbowModel, ModelKind};
-use super::static_hold::{available_moment, elbow_sharing};
+use super::static_hold::{ElbowSharing, available_moment, elbow_sharing};
 use crate::fatigue::presets::find_preset;
 use crate::fatigue::{FatigueModel, MuscleFatigue, ThreeCcr};
-use crate::load_sharing::{Criterion, LoadSharing};
+use crate::load_sharing::Criterion;
 use crate::muscle::hill::ForceBounds;
 
 /// One instant of the elbow.
@@ -59,7 +59,7 @@ impl ElbowInstant {
 pub struct ElbowStepper {
     arm: ElbowArm,
     model: ElbowModel,
-    sharing: LoadSharing,
+    sharing: ElbowSharing,
     fatigue: Vec<MuscleFatigue>,
     bounds: Vec<ForceBounds>,
     last: ElbowInstant,
