@@ -5,7 +5,7 @@
   guid="{9dfc432e-22c2-347e-847e-134d4c96c696}"
   description="Fatigable elbow of Michaud et al. 2023 (2M, 7M or 14M, arm model: Right): a load held at the hand at a set elbow angle, muscle forces and activations by static optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
   version="0.1.0"
-  license="Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS 41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see resources/LICENSE-BSD-3-Clause-NonCommercial.txt"
+  license="Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS 41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see resources/LICENSE-BSD-3-Clause-NonCommercial.txt; cite as resources/SOURCE.md says"
   generationTool="aviator-neck 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">

@@ -280,3 +280,28 @@ fn inputs_outside_their_ranges_are_refused() {
         .unwrap();
     assert!(y[0] > 5.0, "required {} N·m for 5 kg at 50°", y[0]);
 }
+
+#[test]
+fn the_fmu_ships_the_model_its_licence_and_its_required_citation() {
+    let path = fmu_path();
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
+    let mobl = PackagedModel::MoblArms41;
+    for (entry, file) in [
+        (format!("resources/{}", mobl.osim_name()), mobl.osim()),
+        (format!("resources/{}", mobl.license_name()), mobl.license()),
+        (
+            "resources/SOURCE.md".to_string(),
+            mobl.dir().join("SOURCE.md"),
+        ),
+    ] {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut zip
+                .by_name(&entry)
+                .unwrap_or_else(|_| panic!("{entry} missing from {}", path.display())),
+            &mut bytes,
+        )
+        .unwrap();
+        assert_eq!(bytes, std::fs::read(&file).unwrap(), "{entry}");
+    }
+}

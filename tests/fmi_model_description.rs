@@ -209,6 +209,7 @@ fn the_packaged_fmu_carries_the_committed_model_description() {
         "binaries/linux64/AviatorNeck.so",
         "resources/HYOID_1.2_ScaledStrenght_UpdatedInertia.osim",
         "resources/LICENSE-MIT-Use-Agreement.txt",
+        "resources/SOURCE.md",
         "documentation/index.html",
     ] {
         let file = zip
@@ -220,5 +221,14 @@ fn the_packaged_fmu_carries_the_committed_model_description() {
             "{entry}"
         );
     }
+    // The model's provenance and required citation, as in data/.
+    let mut source = Vec::new();
+    std::io::Read::read_to_end(
+        &mut zip.by_name("resources/SOURCE.md").unwrap(),
+        &mut source,
+    )
+    .unwrap();
+    let dir = aviator_neck::model::packaged::PackagedModel::HyoidNeck.dir();
+    assert_eq!(source, std::fs::read(dir.join("SOURCE.md")).unwrap());
     drop(import);
 }

@@ -3,7 +3,8 @@
 //! `cargo run --release -p fmu-build` builds the cdylib (`cargo build --profile fmu-lib --lib
 //! --no-default-features`: no command line, plots or debug information) and
 //! writes `target/fmu/AviatorNeck.fmu` with modelDescription.xml, binaries/linux64/AviatorNeck.so,
-//! resources/ (the neck model and its licence) and documentation/index.html, the two documents
+//! resources/ (the neck model, its licence and its SOURCE.md: provenance and required citation)
+//! and documentation/index.html, the two documents
 //! generated from the variable table of the packaged model.
 //!
 //! `--model g-profile` writes `target/fmu/GProfileSource.fmu` instead: the same library (it
@@ -11,7 +12,8 @@
 //! binaries/linux64/GProfileSource.so, with its own modelDescription and no resources.
 //!
 //! `--model elbow` writes `target/fmu/ElbowFatigue.fmu`: the same library as
-//! binaries/linux64/ElbowFatigue.so, with resources/MOBL_ARMS_41.osim and its licence.
+//! binaries/linux64/ElbowFatigue.so, with resources/MOBL_ARMS_41.osim, its licence and its
+//! SOURCE.md (the citation its licence requires).
 //!
 //! `cargo run -p fmu-build -- --write-model-description` regenerates the committed
 //! `modelDescription/<modelIdentifier>.xml` of the chosen model instead (the test
@@ -269,7 +271,7 @@ fn run_neck(root: &Path, args: &Args) -> Result<(), BuildError> {
             .to_string_lossy()
             .into_owned()
     };
-    let files = vec![
+    let mut files = vec![
         (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
         (
             format!("resources/{}", name_of(&license)),
@@ -277,6 +279,17 @@ fn run_neck(root: &Path, args: &Args) -> Result<(), BuildError> {
             0o644,
         ),
     ];
+    // The model's provenance and required citation: the packaged model's always, a user's
+    // model's when its folder has one.
+    let source = source_file(&osim);
+    if source.is_file() {
+        files.push((format!("resources/{SOURCE}"), read(&source)?, 0o644));
+    } else if args.osim.is_none() {
+        return Err(BuildError::Data(format!(
+            "{} does not exist",
+            source.display()
+        )));
+    }
     package(root, args, description, files)?;
     if !args.write_model_description {
         println!("fmu-build: neck model {}", model.name);
@@ -303,7 +316,8 @@ fn run_elbow(root: &Path, args: &Args) -> Result<(), BuildError> {
     }
     let mobl = PackagedModel::MoblArms41;
     let (osim, license) = (mobl.osim(), mobl.license());
-    for f in [&osim, &license] {
+    let source = source_file(&osim);
+    for f in [&osim, &license, &source] {
         if !f.is_file() {
             return Err(BuildError::Data(format!("{} does not exist", f.display())));
         }
@@ -322,8 +336,17 @@ fn run_elbow(root: &Path, args: &Args) -> Result<(), BuildError> {
             read(&license)?,
             0o644,
         ),
+        (format!("resources/{SOURCE}"), read(&source)?, 0o644),
     ];
     package(root, args, description, files)
+}
+
+/// The name of a model folder's provenance, licence summary and required citation.
+const SOURCE: &str = "SOURCE.md";
+
+/// `SOURCE.md` beside the model file `osim`.
+fn source_file(osim: &Path) -> PathBuf {
+    osim.parent().unwrap_or(Path::new(".")).join(SOURCE)
 }
 
 /// The FMUs an SSD names: every `source="resources/<file>.fmu"` attribute, each once.

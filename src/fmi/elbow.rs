@@ -475,7 +475,7 @@ impl FmuModel for ElbowFatigue {
     const IDENTIFIER: &'static str = "ElbowFatigue";
     const LICENSE: &'static str = "Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS \
          41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see \
-         resources/LICENSE-BSD-3-Clause-NonCommercial.txt";
+         resources/LICENSE-BSD-3-Clause-NonCommercial.txt; cite as resources/SOURCE.md says";
     const DEFAULT_STOP_TIME: f64 = 60.0;
     const DEFAULT_STEP_SIZE: f64 = 0.01;
     const TIME_SLACK_NAME: &'static str = "half an internal step";
