@@ -15,7 +15,8 @@
 //!
 //! `cargo bench --bench elbow` (`-- --no-opensim` to skip the peers; `-- --seconds S` for the
 //! simulated hold, default 20 s; `-- --paths-only` for one sweep of the reduced path evaluation,
-//! to profile; `-- --hold-only 2M|7M|14M` for one timed hold alone, to profile). Wall-clock times on a shared machine: the bench prints the
+//! to profile; `-- --hold-only 2M|7M|14M` for one timed hold alone, to profile; `-- --instantiate`
+//! for what ElbowFatigue's instantiate costs: the model read and the path table built). Wall-clock times on a shared machine: the bench prints the
 //! median and the best of several repeats.
 
 use std::path::Path;
@@ -29,8 +30,10 @@ use aviator_neck::elbow::{
 };
 use aviator_neck::fatigue::FatigueModel;
 use aviator_neck::fatigue::presets::find_preset;
+use aviator_neck::fmi::elbow::{ElbowData, TABLE_STEP_DEG};
 use aviator_neck::load_sharing::Criterion;
 use aviator_neck::model::elbow::{ELBOW_FLEXION, mobl_elbow};
+use aviator_neck::model::packaged::PackagedModel;
 use aviator_neck::muscle::path::{PathWorkspace, muscle_paths};
 
 const REPEATS: usize = 7;
@@ -187,6 +190,22 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .map_or(20.0, |s| s.parse().expect("--seconds S"));
     let with_opensim = !args.iter().any(|a| a == "--no-opensim");
+    if args.iter().any(|a| a == "--instantiate") {
+        // What ElbowFatigue's fmi2Instantiate costs: the model read from its file and the path
+        // table built (docs/elbow-bench.md).
+        let osim = PackagedModel::MoblArms41.osim();
+        let (median, best) = repeat(|| {
+            let start = Instant::now();
+            ElbowData::read(&osim).expect("ElbowFatigue's data");
+            start.elapsed().as_secs_f64()
+        });
+        println!(
+            "ElbowFatigue instantiate (read MoBL-ARMS 41, tabulate the paths every \
+             {TABLE_STEP_DEG}°): median {:.3} s, best {:.3} s",
+            median, best
+        );
+        return;
+    }
     if args.iter().any(|a| a == "--paths-only") {
         // One sweep of the reduced path evaluation alone, for callgrind (docs/elbow-bench.md).
         println!("{:.2} µs per evaluation", path_evaluation(true) * 1e6);

@@ -41,6 +41,31 @@ fn the_path_table_matches_the_path_model() {
     assert!(table.tabulate(0.0).is_err());
 }
 
+#[test]
+fn at_its_nodes_the_table_is_the_path_model() {
+    // The table's moment arms are differenced along the elbow alone (the locked coordinates
+    // reduced away); the path model's along every coordinate a muscle spans.
+    let mut direct = ElbowArm::mobl(&ArmPosture::MICHAUD_2023).unwrap();
+    let mut table = direct.clone();
+    table.tabulate(0.25).unwrap();
+    let n = (2.269f64 / 0.25f64.to_radians()).ceil() as usize;
+    let step = 2.269 / n as f64;
+    let (mut dl, mut dr) = (0.0f64, 0.0f64);
+    for k in (0..=n).step_by(7) {
+        let q = k as f64 * step;
+        let (a, b) = (
+            direct.state(q, 0.0, 0.0).unwrap(),
+            table.state(q, 0.0, 0.0).unwrap(),
+        );
+        for (x, y) in a.muscles.iter().zip(&b.muscles) {
+            dl = dl.max((x.length - y.length).abs());
+            dr = dr.max((x.moment_arm - y.moment_arm).abs());
+        }
+    }
+    println!("at the nodes: lengths within {dl:e} m, moment arms within {dr:e} m");
+    assert!(dl < 1e-12 && dr < 1e-10, "{dl:e} {dr:e}");
+}
+
 fn flexor_mf(run: &SessionRun, i: usize, k: usize) -> f64 {
     run.samples[k].compartments[i][2]
 }

@@ -8,8 +8,8 @@ use super::actuator::Actuator;
 use super::error::ElbowError;
 use super::static_hold::available_moment;
 use crate::dynamics::{
-    BaseMotion, DynamicsWorkspace, FreeForces, JointReaction, forward_kinematics_positions,
-    joint_reactions, rnea,
+    BaseMotion, Coupling, CouplingMode, DynamicsWorkspace, FreeForces, JointReaction,
+    forward_kinematics_positions, joint_reactions, rnea,
 };
 use crate::model::Model;
 use crate::model::elbow::{ArmPosture, ELBOW_FLEXION, mobl_elbow, mobl_elbow_from};
@@ -174,6 +174,62 @@ impl PathTable {
     }
 }
 
+/// What the elbow reaction at one pose needs from an [`ElbowArm`] (borrowed apart from the path
+/// workspace, which may be the table's own).
+struct ReactionScratch<'a> {
+    model: &'a Model,
+    q: &'a [f64],
+    zero: &'a [f64],
+    hand: usize,
+    joint: usize,
+    ws: &'a mut DynamicsWorkspace,
+    tau: &'a mut [f64],
+    wrench: &'a mut [SpatialForce],
+    reactions: &'a mut [JointReaction],
+}
+
+impl ReactionScratch<'_> {
+    /// The elbow reaction at rest at the pose `q` of the last evaluation of `pws`, with the
+    /// model's gravity on the bodies if `gravity`, `load` (kg) at the hand's centre of mass (under
+    /// the model's gravity either way) and the muscle tensions (N) along the evaluated paths.
+    fn reaction(
+        &mut self,
+        pws: &PathWorkspace,
+        gravity: bool,
+        load: f64,
+        tension: &[f64],
+    ) -> Result<ElbowReaction, ElbowError> {
+        self.wrench.fill(SpatialForce::zero());
+        pws.add_muscle_wrenches(tension, self.wrench)?;
+        if load != 0.0 {
+            forward_kinematics_positions(self.model, self.q, self.ws)?;
+            let com =
+                self.ws.x_ground_body[self.hand].transform_point(&self.model.bodies[self.hand].com);
+            let w = SpatialForce::from_point_force(&com, &(self.model.gravity * load));
+            self.wrench[self.hand].angular += w.angular;
+            self.wrench[self.hand].linear += w.linear;
+        }
+        let g = if gravity {
+            self.model.gravity
+        } else {
+            Vector3::zeros()
+        };
+        joint_reactions(
+            self.model,
+            self.q,
+            self.zero,
+            self.zero,
+            &BaseMotion::at_rest(g),
+            Some(self.wrench),
+            FreeForces::Recompute,
+            self.ws,
+            self.tau,
+            self.reactions,
+        )?;
+        Ok(ElbowReaction::of(&self.reactions[self.joint]))
+    }
+}
+
 /// The elbow at one instant.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmState {
@@ -260,20 +316,56 @@ impl ElbowArm {
         let mut nodes = Vec::with_capacity(n + 1);
         let mut reactions = Vec::with_capacity(n + 1);
         let m = self.hill.len();
+        // The table needs the moment arms about elbow flexion only: with the other coordinates
+        // reduced away, each node costs one difference along the elbow instead of one along
+        // every coordinate a muscle spans (some thirty times less on MoBL-ARMS 41).
+        let coupling = Coupling::new(&self.model, CouplingMode::AllIndependent)?;
+        let mut reduced = if coupling.independent == [self.elbow] {
+            Some(PathWorkspace::new(&self.model, &self.ws, Some(&coupling))?)
+        } else {
+            None
+        };
         for k in 0..=n {
-            let s = self.state(k as f64 * step, 0.0, 0.0)?;
-            nodes.push((
-                s.muscles.iter().map(|a| a.length).collect(),
-                s.muscles.iter().map(|a| a.moment_arm).collect(),
-            ));
-            // `state` left the paths' unit wrenches at this node.
+            let angle = k as f64 * step;
+            let (lengths, arms) = match &mut reduced {
+                Some(pws) => {
+                    check_angle(angle)?;
+                    self.q[self.elbow] = angle;
+                    muscle_paths(&self.model, &self.q, &self.zero, &mut self.ws, pws)?;
+                    (
+                        pws.length.clone(),
+                        (0..m).map(|i| pws.moment_arm_reduced[(i, 0)]).collect(),
+                    )
+                }
+                None => {
+                    let s = self.state(angle, 0.0, 0.0)?;
+                    (
+                        s.muscles.iter().map(|a| a.length).collect(),
+                        s.muscles.iter().map(|a| a.moment_arm).collect(),
+                    )
+                }
+            };
+            nodes.push((lengths, arms));
+            // The paths' unit wrenches are this node's.
+            let pws = reduced.as_ref().unwrap_or(&self.pws);
+            let mut scratch = ReactionScratch {
+                model: &self.model,
+                q: &self.q,
+                zero: &self.zero,
+                hand: self.hand,
+                joint: self.elbow_joint,
+                ws: &mut self.ws,
+                tau: &mut self.tau,
+                wrench: &mut self.wrench,
+                reactions: &mut self.reactions,
+            };
             let mut unit = vec![0.0; m];
-            let gravity = self.reaction_on_paths(true, 0.0, &unit)?;
-            let per_kg = self.reaction_on_paths(false, 1.0, &unit)?;
+            let gravity = scratch.reaction(pws, true, 0.0, &unit)?;
+            let per_kg = scratch.reaction(pws, false, 1.0, &unit)?;
             let mut per_newton = Vec::with_capacity(m);
             for i in 0..m {
                 unit[i] = 1.0;
-                per_newton.push(self.reaction_on_paths(false, 0.0, &unit)?);
+                per_newton.push(scratch.reaction(pws, false, 0.0, &unit)?);
                 unit[i] = 0.0;
             }
             reactions.push(ReactionNode {
@@ -326,46 +418,18 @@ impl ElbowArm {
             &mut self.ws,
             &mut self.pws,
         )?;
-        self.reaction_on_paths(true, load, tension)
-    }
-
-    /// The elbow reaction at rest at the pose of the last path evaluation, with the model's
-    /// gravity on the bodies if `gravity`, `load` (kg) at the hand's centre of mass (under the
-    /// model's gravity either way) and the muscle tensions (N) along the evaluated paths.
-    fn reaction_on_paths(
-        &mut self,
-        gravity: bool,
-        load: f64,
-        tension: &[f64],
-    ) -> Result<ElbowReaction, ElbowError> {
-        self.wrench.fill(SpatialForce::zero());
-        self.pws.add_muscle_wrenches(tension, &mut self.wrench)?;
-        if load != 0.0 {
-            forward_kinematics_positions(&self.model, &self.q, &mut self.ws)?;
-            let com =
-                self.ws.x_ground_body[self.hand].transform_point(&self.model.bodies[self.hand].com);
-            let w = SpatialForce::from_point_force(&com, &(self.model.gravity * load));
-            self.wrench[self.hand].angular += w.angular;
-            self.wrench[self.hand].linear += w.linear;
+        ReactionScratch {
+            model: &self.model,
+            q: &self.q,
+            zero: &self.zero,
+            hand: self.hand,
+            joint: self.elbow_joint,
+            ws: &mut self.ws,
+            tau: &mut self.tau,
+            wrench: &mut self.wrench,
+            reactions: &mut self.reactions,
         }
-        let g = if gravity {
-            self.model.gravity
-        } else {
-            Vector3::zeros()
-        };
-        joint_reactions(
-            &self.model,
-            &self.q,
-            &self.zero,
-            &self.zero,
-            &BaseMotion::at_rest(g),
-            Some(&self.wrench),
-            FreeForces::Recompute,
-            &mut self.ws,
-            &mut self.tau,
-            &mut self.reactions,
-        )?;
-        Ok(ElbowReaction::of(&self.reactions[self.elbow_joint]))
+        .reaction(&self.pws, true, load, tension)
     }
 
     /// The model (the dumbbell not included).
