@@ -56,12 +56,11 @@ fn criterion() -> impl Strategy<Value = Criterion> {
     ]
 }
 
-/// (forces, reserve, multiplier) of both solvers on `c`; `one` may be warm from an earlier case.
-fn solve_both(
-    one: &mut OneRowSharing,
-    general: &mut LoadSharing,
-    c: &Case,
-) -> ((Vec<f64>, f64, f64), (Vec<f64>, f64, f64)) {
+/// Forces (N), reserve (N·m) and multiplier of one solve.
+type Answer = (Vec<f64>, f64, f64);
+
+/// The answers of both solvers on `c`; `one` may be warm from an earlier case.
+fn solve_both(one: &mut OneRowSharing, general: &mut LoadSharing, c: &Case) -> (Answer, Answer) {
     let fill = |p: &mut aviator_neck::load_sharing::Problem| {
         p.moment_arms.copy_from_slice(&c.arms);
         p.f_min.copy_from_slice(&c.lo);
@@ -78,7 +77,7 @@ fn solve_both(
     (a, b)
 }
 
-fn assert_same(c: &Case, a: &(Vec<f64>, f64, f64), b: &(Vec<f64>, f64, f64), tol: f64) {
+fn assert_same(c: &Case, a: &Answer, b: &Answer, tol: f64) {
     for (i, (x, y)) in a.0.iter().zip(&b.0).enumerate() {
         assert!(
             (x - y).abs() <= tol * c.f0[i],
