@@ -12,7 +12,7 @@ use std::path::Path;
 use super::actuator::Actuator;
 use super::error::ElbowError;
 use super::one_row_sharing::OneRowSharing;
-use crate::fatigue::{FatigueModel, MuscleFatigue};
+use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
 use crate::load_sharing::{Criterion, LoadSharing, LoadSharingError, Problem, Settings, Solution};
 use crate::muscle::hill::ForceBounds;
 
@@ -225,6 +225,12 @@ pub fn static_hold(
         p.tau[0] = required;
     }
     let mut fatigue: Vec<MuscleFatigue> = models.iter().map(MuscleFatigue::rested).collect();
+    // Every step has the same length: the exact step's propagators once per regime, not per
+    // step (the same numbers, bit for bit).
+    let fixed = models
+        .iter()
+        .map(|m| FixedStepFatigue::new(*m, settings.dt))
+        .collect::<Result<Vec<_>, _>>()?;
     // The length and speed are fixed: f_L, f_V and f_PE are the fresh bounds', and only the
     // capacity changes from step to step.
     let fresh = actuators
@@ -278,12 +284,12 @@ pub fn static_hold(
             });
         }
         let last = samples.last().map(|s| &s.activation);
-        for ((m, model), &a) in fatigue
+        for ((m, f), &a) in fatigue
             .iter_mut()
-            .zip(models)
+            .zip(&fixed)
             .zip(last.into_iter().flatten())
         {
-            m.step(model, a, settings.dt)?;
+            m.step_fixed(f, a)?;
         }
         step += 1;
     }

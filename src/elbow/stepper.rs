@@ -15,7 +15,7 @@ use super::error::ElbowError;
 use super::model::{ElbowModel, ModelKind};
 use super::static_hold::{ElbowSharing, available_moment, elbow_sharing};
 use crate::fatigue::presets::find_preset;
-use crate::fatigue::{FatigueModel, MuscleFatigue, ThreeCcr};
+use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue, ThreeCcr};
 use crate::load_sharing::Criterion;
 use crate::muscle::hill::ForceBounds;
 
@@ -61,6 +61,8 @@ pub struct ElbowStepper {
     model: ElbowModel,
     sharing: ElbowSharing,
     fatigue: Vec<MuscleFatigue>,
+    /// The fatigue models prepared for the last step length (a host's steps are mostly equal).
+    fixed: Vec<FixedStepFatigue>,
     bounds: Vec<ForceBounds>,
     last: ElbowInstant,
 }
@@ -89,6 +91,7 @@ impl ElbowStepper {
             model,
             sharing,
             fatigue,
+            fixed: Vec::new(),
             bounds: vec![ForceBounds::default(); n],
             last: ElbowInstant::default(),
         };
@@ -180,13 +183,21 @@ impl ElbowStepper {
                 range: "(0, inf)",
             });
         }
-        for ((m, model), &a) in self
+        if self.fixed.first().is_none_or(|f| f.step() != dt) {
+            self.fixed = self
+                .model
+                .fatigue
+                .iter()
+                .map(|m| FixedStepFatigue::new(*m, dt))
+                .collect::<Result<_, _>>()?;
+        }
+        for ((m, f), &a) in self
             .fatigue
             .iter_mut()
-            .zip(&self.model.fatigue)
+            .zip(&self.fixed)
             .zip(&self.last.activation)
         {
-            m.step(model, a, dt)?;
+            m.step_fixed(f, a)?;
         }
         Ok(())
     }
