@@ -1,5 +1,5 @@
 //! The packaged ElbowFatigue.fmu through the `fmi` crate's FMI 2.0 importer: 60 s of a held
-//! dumbbell at 50° (7M and 14M) gives the core engine's numbers (`ElbowStepper` called
+//! dumbbell at 50° (2M, 7M and 14M) gives the core engine's numbers (`ElbowStepper` called
 //! directly), fatigue rises, the available moment falls, and `task_failed` turns true when
 //! `static_hold` fails; a saved FMU state replays the same steps.
 //!
@@ -112,6 +112,7 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
     let import = import();
     let angle = STATIC_HOLD_ANGLE_DEG.to_radians();
     for (code, kind) in [
+        (0, ModelKind::TwoMuscle),
         (1, ModelKind::SevenMuscle),
         (
             2,
@@ -142,6 +143,13 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
             inst.do_step(k as f64 * H, H, true).unwrap();
             rows.push(read(&import, &mut inst));
         }
+        let names: Vec<String> = ["force", "moment"]
+            .iter()
+            .flat_map(|q| ["x", "y", "z"].map(|a| format!("elbow.reaction.{q}.{a}")))
+            .collect();
+        let vrs: Vec<u32> = names.iter().map(|n| vr(&import, n)).collect();
+        let mut y = vec![f64::NAN; 6];
+        inst.get_real(&vrs, &mut y).unwrap();
         // A saved state replays the same steps, bit for bit.
         inst.set_fmu_state(saved.as_ref().unwrap()).ok().unwrap();
         for k in 2000..2100 {
@@ -156,6 +164,15 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
         arm.tabulate(TABLE_STEP_DEG).unwrap();
         let (f, r, rm) = MICHAUD_2023_FATIGUE;
         let model = michaud2023_model(&mut arm, kind, ThreeCcr::new(f, r, rm), None).unwrap();
+        // 2M: BIClong shows the lumped flexor's force in proportion to its F0.
+        let biclong_share = {
+            let f0 = |i: usize| arm.model().muscles[i].max_isometric_force;
+            let flexors: f64 = (0..MUSCLES.len())
+                .filter(|&i| model.flexor[i])
+                .map(f0)
+                .sum();
+            f0(MUSCLES.iter().position(|m| *m == "BIClong").unwrap()) / flexors
+        };
         let mut core = ElbowStepper::new(arm, model, angle, mass).unwrap();
         for (k, row) in rows.iter().enumerate() {
             if k > 0 {
@@ -171,7 +188,35 @@ fn a_held_dumbbell_fatigues_and_fails_with_the_core_engine() {
                 i.available,
                 i.failed()
             );
+            let biclong = match kind {
+                ModelKind::TwoMuscle => biclong_share * i.force[0],
+                ModelKind::SevenMuscle => i.force[3],
+                ModelKind::FourteenMuscle { .. } => i.force[6] + i.force[7],
+            };
+            assert!(
+                same(row.4, biclong),
+                "{} step {k}: BIClong force {} in the FMU, {biclong} from the core",
+                kind.label(),
+                row.4
+            );
         }
+
+        // The elbow reaction of the last step is the core's.
+        let r = core.last().reaction;
+        let want: Vec<f64> = r.force.iter().chain(r.moment.iter()).copied().collect();
+        for (name, (a, b)) in names.iter().zip(y.iter().zip(&want)) {
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                "{}: {name} {a} in the FMU, {b} from the core",
+                kind.label()
+            );
+        }
+        println!(
+            "{}: elbow reaction at 60 s, humerus axes: force {:.2?} N, moment {:.3?} N·m",
+            kind.label(),
+            &y[..3],
+            &y[3..]
+        );
 
         let first = rows[0];
         let last = rows[STEPS];
@@ -234,4 +279,29 @@ fn inputs_outside_their_ranges_are_refused() {
     inst.get_real(&[vr(&import, "elbow.moment_required")], &mut y)
         .unwrap();
     assert!(y[0] > 5.0, "required {} N·m for 5 kg at 50°", y[0]);
+}
+
+#[test]
+fn the_fmu_ships_the_model_its_licence_and_its_required_citation() {
+    let path = fmu_path();
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
+    let mobl = PackagedModel::MoblArms41;
+    for (entry, file) in [
+        (format!("resources/{}", mobl.osim_name()), mobl.osim()),
+        (format!("resources/{}", mobl.license_name()), mobl.license()),
+        (
+            "resources/SOURCE.md".to_string(),
+            mobl.dir().join("SOURCE.md"),
+        ),
+    ] {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut zip
+                .by_name(&entry)
+                .unwrap_or_else(|_| panic!("{entry} missing from {}", path.display())),
+            &mut bytes,
+        )
+        .unwrap();
+        assert_eq!(bytes, std::fs::read(&file).unwrap(), "{entry}");
+    }
 }

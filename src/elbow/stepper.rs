@@ -10,13 +10,13 @@
 //! The arm should be tabulated ([`ElbowArm::tabulate`]): then an instant costs microseconds,
 //! not the path model's milliseconds.
 
-use super::arm::ElbowArm;
+use super::arm::{ElbowArm, ElbowReaction};
 use super::error::ElbowError;
 use super::model::{ElbowModel, ModelKind};
-use super::static_hold::{available_moment, elbow_sharing};
+use super::static_hold::{ElbowSharing, available_moment, elbow_sharing};
 use crate::fatigue::presets::find_preset;
-use crate::fatigue::{FatigueModel, MuscleFatigue, ThreeCcr};
-use crate::load_sharing::{Criterion, LoadSharing};
+use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue, ThreeCcr};
+use crate::load_sharing::Criterion;
 use crate::muscle::hill::ForceBounds;
 
 /// One instant of the elbow.
@@ -35,6 +35,11 @@ pub struct ElbowInstant {
     pub reserve: f64,
     /// Actuator forces (N).
     pub force: Vec<f64>,
+    /// The seven muscles' forces (N) ([`ElbowModel::muscle_forces`]).
+    pub muscle_force: Vec<f64>,
+    /// The elbow joint's reaction with those forces along the model's paths, the forearm's and
+    /// hand's weight and the load.
+    pub reaction: ElbowReaction,
     /// Activations (1), relative to the fresh actuator.
     pub activation: Vec<f64>,
     /// MA, MR, MF per actuator (1), before this instant's step.
@@ -54,8 +59,10 @@ impl ElbowInstant {
 pub struct ElbowStepper {
     arm: ElbowArm,
     model: ElbowModel,
-    sharing: LoadSharing,
+    sharing: ElbowSharing,
     fatigue: Vec<MuscleFatigue>,
+    /// The fatigue models prepared for the last step length (a host's steps are mostly equal).
+    fixed: Vec<FixedStepFatigue>,
     bounds: Vec<ForceBounds>,
     last: ElbowInstant,
 }
@@ -84,6 +91,7 @@ impl ElbowStepper {
             model,
             sharing,
             fatigue,
+            fixed: Vec::new(),
             bounds: vec![ForceBounds::default(); n],
             last: ElbowInstant::default(),
         };
@@ -146,6 +154,9 @@ impl ElbowStepper {
         last.reserve = solution.reserve[0];
         last.force.clear();
         last.force.extend(solution.force.iter().copied());
+        self.model
+            .muscle_forces(&state.muscles, &last.force, &mut last.muscle_force);
+        last.reaction = self.arm.reaction(angle, load, &last.muscle_force)?;
         last.activation.clear();
         last.activation.extend(
             self.bounds
@@ -172,13 +183,21 @@ impl ElbowStepper {
                 range: "(0, inf)",
             });
         }
-        for ((m, model), &a) in self
+        if self.fixed.first().is_none_or(|f| f.step() != dt) {
+            self.fixed = self
+                .model
+                .fatigue
+                .iter()
+                .map(|m| FixedStepFatigue::new(*m, dt))
+                .collect::<Result<_, _>>()?;
+        }
+        for ((m, f), &a) in self
             .fatigue
             .iter_mut()
-            .zip(&self.model.fatigue)
+            .zip(&self.fixed)
             .zip(&self.last.activation)
         {
-            m.step(model, a, dt)?;
+            m.step_fixed(f, a)?;
         }
         Ok(())
     }

@@ -3,10 +3,12 @@
 //! read from the FMU's `resources/` and tabulated over the elbow angle once at instantiate; this
 //! file is the variable table, the parameters and the state's numbers.
 //!
-//! The outputs are per muscle of the seven, so that 7M and 14M share one variable table: for
+//! The outputs are per muscle of the seven, so that 2M, 7M and 14M share one variable table: for
 //! 14M a muscle's force is the sum of its groups A and B, and its activation and compartments
-//! are the F0-weighted means φ·A + (1 − φ)·B (what the muscle as a whole shows, eq. 23). 2M is
-//! not served: its two lumped actuators are not the seven muscles.
+//! are the F0-weighted means φ·A + (1 − φ)·B (what the muscle as a whole shows, eq. 23); for 2M
+//! each muscle shows its group's (flexor or extensor) activation and compartments and the
+//! group's force shared in proportion to the muscles' F0 (the lumped F0 is their sum, §2.6.1),
+//! so that a group's muscle forces sum to the lumped actuator's.
 
 use std::path::Path;
 
@@ -15,8 +17,8 @@ use super::fmu_model::FmuModel;
 use super::resources::ResourceError;
 use super::variables::{Kind, TableError, Unit, VariableTable};
 use crate::elbow::{
-    ElbowArm, ElbowError, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B, ModelKind,
-    STATIC_HOLD_ANGLE_DEG, michaud2023_model,
+    ElbowArm, ElbowError, ElbowModel, ElbowStepper, MICHAUD_2023_FATIGUE, MICHAUD_2023_GROUP_B,
+    ModelKind, STATIC_HOLD_ANGLE_DEG, michaud2023_model,
 };
 use crate::fatigue::{MuscleFatigue, ThreeCcr};
 use crate::load_sharing::Criterion;
@@ -33,9 +35,11 @@ pub const MAX_ANGLE: f64 = 2.269;
 /// Largest mass at the hand the input accepts (kg).
 pub const MAX_LOAD: f64 = 50.0;
 
-/// Which model (integer codes 1 = 7M, 2 = 14M; 0, 2M, is not served).
+/// Which model (integer codes 0 = 2M, 1 = 7M, 2 = 14M).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ElbowModelCode {
+    /// One flexor and one extensor, lumped from the seven muscles (§2.6.1).
+    Two,
     /// The seven MoBL-ARMS 41 muscles.
     #[default]
     Seven,
@@ -46,15 +50,15 @@ pub enum ElbowModelCode {
 /// The FMU's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameters {
-    /// 7M or 14M.
+    /// 2M, 7M or 14M.
     pub model: ElbowModelCode,
-    /// Load-sharing criterion; `None`: the paper's (Σ F² for 7M, eq. 24 for 14M).
+    /// Load-sharing criterion; `None`: the paper's (Σ F² for 2M and 7M, eq. 24 for 14M).
     pub criterion: Option<Criterion>,
-    /// 7M's fatigue rate F (1/s).
+    /// 2M's and 7M's fatigue rate F (1/s).
     pub fatigue_rate: f64,
-    /// 7M's recovery rate R (1/s).
+    /// 2M's and 7M's recovery rate R (1/s).
     pub recovery_rate: f64,
-    /// 7M's rest multiplier r (1).
+    /// 2M's and 7M's rest multiplier r (1).
     pub rest_multiplier: f64,
     /// Internal step (s).
     pub internal_step: f64,
@@ -93,13 +97,16 @@ impl Default for Inputs {
 }
 
 /// The outputs as one flat buffer, offsets given by the table's rows: required, available and
-/// reserve moments, then force, activation, MA, MR, MF of each muscle, then `task_failed` (1, 0).
+/// reserve moments, then force, activation, MA, MR, MF of each muscle, then the elbow reaction's
+/// force and moment (x, y, z each, humerus axes), then `task_failed` (1, 0).
 pub type Outputs = Vec<f64>;
 
 /// Numbers per muscle in [`Outputs`].
 const PER_MUSCLE: usize = 5;
 /// Moments before the muscles in [`Outputs`].
 const MOMENTS: usize = 3;
+/// The elbow reaction's force and moment after the muscles in [`Outputs`].
+const REACTION: usize = 6;
 
 /// Time (s) and each actuator's [`MuscleFatigue::write_values`].
 #[derive(Debug, Clone, PartialEq)]
@@ -135,6 +142,8 @@ pub struct Engine {
     stepper: ElbowStepper,
     names: Vec<String>,
     fraction_a: f64,
+    /// 2M: each muscle's actuator (0 flexor, 1 extensor).
+    groups: Vec<usize>,
     state: State,
     outputs: Outputs,
 }
@@ -144,13 +153,9 @@ fn elbow_error(e: ElbowError) -> SimError {
 }
 
 impl Engine {
-    fn fourteen(&self) -> bool {
-        self.parameters.model == ElbowModelCode::Fourteen
-    }
-
     /// Evaluates the instant at the inputs and writes the outputs.
     fn evaluate(&mut self) -> Result<(), ElbowError> {
-        let fourteen = self.fourteen();
+        let model = self.parameters.model;
         let i = self
             .stepper
             .evaluate(self.inputs.angle_target, self.inputs.hand_load_mass)?;
@@ -161,22 +166,31 @@ impl Engine {
         let phi = self.fraction_a;
         for k in 0..self.names.len() {
             let slot = &mut o[MOMENTS + PER_MUSCLE * k..MOMENTS + PER_MUSCLE * (k + 1)];
-            let (force, a, c) = if fourteen {
-                let (ia, ib) = (2 * k, 2 * k + 1);
-                let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
-                let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
-                (
-                    i.force[ia] + i.force[ib],
-                    mix(i.activation[ia], i.activation[ib]),
-                    [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
-                )
-            } else {
-                (i.force[k], i.activation[k], i.compartments[k])
+            let (force, a, c) = match model {
+                ElbowModelCode::Fourteen => {
+                    let (ia, ib) = (2 * k, 2 * k + 1);
+                    let mix = |x: f64, y: f64| phi * x + (1.0 - phi) * y;
+                    let (ca, cb) = (i.compartments[ia], i.compartments[ib]);
+                    (
+                        i.muscle_force[k],
+                        mix(i.activation[ia], i.activation[ib]),
+                        [mix(ca[0], cb[0]), mix(ca[1], cb[1]), mix(ca[2], cb[2])],
+                    )
+                }
+                ElbowModelCode::Seven => (i.muscle_force[k], i.activation[k], i.compartments[k]),
+                ElbowModelCode::Two => {
+                    let g = self.groups[k];
+                    (i.muscle_force[k], i.activation[g], i.compartments[g])
+                }
             };
             slot[0] = force;
             slot[1] = a;
             slot[2..5].copy_from_slice(&c);
         }
+        let at = MOMENTS + PER_MUSCLE * self.names.len();
+        let r = &i.reaction;
+        o[at..at + 3].copy_from_slice(r.force.as_slice());
+        o[at + 3..at + 6].copy_from_slice(r.moment.as_slice());
         let last = o.len() - 1;
         o[last] = f64::from(u8::from(i.failed()));
         Ok(())
@@ -211,18 +225,22 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("model"),
             s(
-                "Which model of Michaud et al. 2023: 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M \
-               (each muscle split into fibre groups A and B, eqs. 22-24); 2M is not served",
+                "Which model of Michaud et al. 2023: 0 2M (one flexor and one extensor lumped \
+               from the seven muscles; each muscle's outputs are its group's, the force shared \
+               by F0), 1 7M (the seven MoBL-ARMS 41 muscles), 2 14M (each muscle split into \
+               fibre groups A and B, eqs. 22-24)",
             ),
             Kind::IntegerParameter {
-                min: 1,
+                min: 0,
                 max: 2,
                 get: |p: &Parameters| match p.model {
+                    ElbowModelCode::Two => 0,
                     ElbowModelCode::Seven => 1,
                     ElbowModelCode::Fourteen => 2,
                 },
                 set: |p: &mut Parameters, c: i32| {
                     p.model = match c {
+                        0 => ElbowModelCode::Two,
                         1 => ElbowModelCode::Seven,
                         2 => ElbowModelCode::Fourteen,
                         _ => return false,
@@ -234,7 +252,8 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("criterion"),
             s(
-                "Load-sharing criterion: -1 the paper's (sum F^2 for 7M, the fatigue-weighted eq. \
+                "Load-sharing criterion: -1 the paper's (sum F^2 for 2M and 7M, the \
+               fatigue-weighted eq. \
                24 for 14M), 0 min max(F/F_max), 1 sum F^2, 2 sum (F/F_max)^2, 3 fatigue-weighted \
                sum (F*F_i)^2",
             ),
@@ -256,7 +275,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("fatigue.F"),
             s(
-                "7M: fatigue rate F of every muscle's 3CCr, calibrated on the synthetic subject \
+                "2M and 7M: fatigue rate F of every actuator's 3CCr, calibrated on the synthetic subject \
                (docs/elbow.md) [1/s]; 14M uses its calibrated groups A and B",
             ),
             Kind::<ElbowFatigue>::real_parameter(
@@ -269,7 +288,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         ),
         (
             s("fatigue.R"),
-            s("7M: recovery rate R of every muscle's 3CCr [1/s]"),
+            s("2M and 7M: recovery rate R of every actuator's 3CCr [1/s]"),
             Kind::<ElbowFatigue>::real_parameter(
                 Unit::PerSecond,
                 1e-6,
@@ -281,7 +300,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         (
             s("fatigue.r"),
             s(
-                "7M: rest multiplier r of every muscle's 3CCr (recovery r*R while the target load \
+                "2M and 7M: rest multiplier r of every actuator's 3CCr (recovery r*R while the target load \
                is 0) [1]",
             ),
             Kind::<ElbowFatigue>::real_parameter(
@@ -363,12 +382,17 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         let at = MOMENTS + PER_MUSCLE * k;
         rows.push((
             format!("{name}.force"),
-            format!("Force of {name} from load sharing (14M: groups A + B) [N]"),
+            format!(
+                "Force of {name} from load sharing (14M: groups A + B; 2M: its group's, \
+                 shared by F0) [N]"
+            ),
             output(Unit::Newton, Some(0.0), None, at),
         ));
         rows.push((
             format!("{name}.activation"),
-            format!("Activation of {name}, relative to the fresh muscle (eq. 8) [1]"),
+            format!(
+                "Activation of {name}, relative to the fresh muscle (eq. 8) (2M: its group's) [1]"
+            ),
             output(Unit::One, None, None, at + 1),
         ));
         for (j, (c, what)) in [("MA", "active"), ("MR", "resting"), ("MF", "fatigued")]
@@ -377,10 +401,39 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
         {
             rows.push((
                 format!("{name}.{c}"),
-                format!("3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B) [1]"),
+                format!(
+                    "3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B; 2M: its \
+                     group's) [1]"
+                ),
                 output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
             ));
         }
+    }
+    let at = MOMENTS + PER_MUSCLE * names.len();
+    for (j, axis) in ["x", "y", "z"].iter().enumerate() {
+        rows.push((
+            format!("elbow.reaction.force.{axis}"),
+            format!(
+                "Elbow (humero-ulnar joint) reaction: force of the humerus on the forearm, \
+                 {axis} of the humerus's axes (MoBL-ARMS 41 humerus frame: y along the upper \
+                 arm toward the shoulder, so -y presses the joint; at the paper's posture x is \
+                 up, z horizontal), balancing the forearm's and hand's weight, the hand load \
+                 and the muscle forces along the model's paths [N]"
+            ),
+            output(Unit::Newton, None, None, at + j),
+        ));
+    }
+    for (j, axis) in ["x", "y", "z"].iter().enumerate() {
+        rows.push((
+            format!("elbow.reaction.moment.{axis}"),
+            format!(
+                "Elbow reaction: moment of the humerus on the forearm about the joint centre, \
+                 {axis} of the humerus's axes; its part about the flexion axis is what the \
+                 muscle forces along the model's paths leave unbalanced (the reserve, and the \
+                 calibrated moment arms' difference from the paths') [N.m]"
+            ),
+            output(Unit::NewtonMetre, None, None, at + 3 + j),
+        ));
     }
     rows.push((
         s("task_failed"),
@@ -388,9 +441,20 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
             "The available maximum elbow moment is below the required one: the static hold's \
            failure (Michaud et al. 2023 sec. 3.1)",
         ),
-        Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len()),
+        Kind::BooleanOutput(MOMENTS + PER_MUSCLE * names.len() + REACTION),
     ));
     rows
+}
+
+/// For 2M, each muscle's lumped actuator: 0 the flexor, 1 the extensor (the order of
+/// [`crate::elbow::lump_two_muscle_by`], which lists only the groups present).
+fn two_muscle_groups(model: &ElbowModel) -> Vec<usize> {
+    let has_flexor = model.flexor.iter().any(|f| *f);
+    model
+        .flexor
+        .iter()
+        .map(|&flexor| if flexor { 0 } else { usize::from(has_flexor) })
+        .collect()
 }
 
 /// The MoBL-ARMS 41 file the FMU carries in `resources/`.
@@ -411,7 +475,7 @@ impl FmuModel for ElbowFatigue {
     const IDENTIFIER: &'static str = "ElbowFatigue";
     const LICENSE: &'static str = "Code: MIT OR Apache-2.0. Model data in resources/: MoBL-ARMS \
          41 (Saul et al. 2015, McFarland et al. 2019), BSD 3-Clause non-commercial, see \
-         resources/LICENSE-BSD-3-Clause-NonCommercial.txt";
+         resources/LICENSE-BSD-3-Clause-NonCommercial.txt; cite as resources/SOURCE.md says";
     const DEFAULT_STOP_TIME: f64 = 60.0;
     const DEFAULT_STEP_SIZE: f64 = 0.01;
     const TIME_SLACK_NAME: &'static str = "half an internal step";
@@ -441,7 +505,7 @@ impl FmuModel for ElbowFatigue {
 
     fn description(data_name: &str) -> String {
         format!(
-            "Fatigable elbow of Michaud et al. 2023 (7M or 14M, arm model: {data_name}): a load \
+            "Fatigable elbow of Michaud et al. 2023 (2M, 7M or 14M, arm model: {data_name}): a load \
              held at the hand at a set elbow angle, muscle forces and activations by static \
              optimisation, 3CCr fatigue, the available maximum elbow moment and task failure"
         )
@@ -465,8 +529,8 @@ internal step the elbow is at <code>elbow.angle_target</code> with <code>hand_lo
 the hand's centre of mass; the required moment is inverse dynamics at rest, the muscle forces
 come from static optimisation with each muscle's force bounds reduced by its 3CCr capacity, and
 the fatigue is advanced over the step with the activations as target loads. Defaults: the
-calibration on the project's synthetic subject (docs/elbow.md). The elbow's reaction force is
-not an output. Outputs are those of the FMU's time.</p>
+calibration on the project's synthetic subject (docs/elbow.md). The elbow reaction is the
+humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs are those of the FMU's time.</p>
 <h2>Variables</h2>
 <table>
 <tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>min</th><th>max</th><th>start</th><th>description</th></tr>
@@ -492,6 +556,7 @@ not an output. Outputs are those of the FMU's time.</p>
             parameters.rest_multiplier,
         );
         let kind = match parameters.model {
+            ElbowModelCode::Two => ModelKind::TwoMuscle,
             ElbowModelCode::Seven => ModelKind::SevenMuscle,
             ElbowModelCode::Fourteen => ModelKind::FourteenMuscle {
                 fraction_a: MICHAUD_2023_GROUP_B.0,
@@ -499,6 +564,7 @@ not an output. Outputs are those of the FMU's time.</p>
         };
         let model = michaud2023_model(&mut arm, kind, fatigue, parameters.criterion)
             .map_err(elbow_error)?;
+        let groups = two_muscle_groups(&model);
         let inputs = Inputs::default();
         let stepper = ElbowStepper::new(arm, model, inputs.angle_target, inputs.hand_load_mass)
             .map_err(elbow_error)?;
@@ -509,11 +575,12 @@ not an output. Outputs are those of the FMU's time.</p>
             stepper,
             names: data.names.clone(),
             fraction_a: MICHAUD_2023_GROUP_B.0,
+            groups,
             state: State {
                 time: start_time,
                 fatigue: vec![0.0; MuscleFatigue::N_VALUES * n_act],
             },
-            outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + 1],
+            outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + REACTION + 1],
         };
         engine.evaluate().map_err(elbow_error)?;
         engine.write_state()?;
