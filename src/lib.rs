@@ -31,6 +31,7 @@ pub mod inspect;
 pub mod load_sharing;
 pub mod model;
 pub mod muscle;
+pub mod osim_task;
 pub mod range;
 #[cfg(feature = "tools")]
 pub mod report;
