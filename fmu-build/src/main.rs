@@ -13,6 +13,12 @@
 //! `--model elbow` writes `target/fmu/ElbowFatigue.fmu`: the same library as
 //! binaries/linux64/ElbowFatigue.so, with resources/MOBL_ARMS_41.osim and its licence.
 //!
+//! `--osim FILE --config FILE` packages a user's OpenSim model as a quasi-static fatigable task
+//! (docs/own-model.md): `target/fmu/<name>.fmu`, `<name>` the config's, with the library as
+//! binaries/linux64/<name>.so and resources/ holding the model, its licence (the one LICENSE*
+//! file of the model's folder, or --license) and the config as `task.toml`. Without --config,
+//! --osim packages another neck file as AviatorNeck.
+//!
 //! `cargo run -p fmu-build -- --write-model-description` regenerates the committed
 //! `modelDescription/<modelIdentifier>.xml` of the chosen model instead (the test
 //! `fmi_model_description` fails while a committed copy differs from what the code generates).
@@ -28,6 +34,7 @@ use std::process::{Command, ExitCode};
 use aviator_neck::fmi::elbow::{ElbowData, ElbowFatigue};
 use aviator_neck::fmi::g_profile_source::GProfileSource;
 use aviator_neck::fmi::neck::AviatorNeck;
+use aviator_neck::fmi::osim_task::{CONFIG_FILE, OsimTask, TaskData};
 use aviator_neck::fmi::{Description, FmuModel, resources};
 use aviator_neck::model::packaged::PackagedModel;
 use clap::{Parser, ValueEnum};
@@ -67,6 +74,10 @@ struct Args {
     /// Licence file shipped beside the model in resources/.
     #[arg(long)]
     license: Option<PathBuf>,
+    /// A task config (docs/own-model.md): package --osim as a user's quasi-static fatigable task,
+    /// target/fmu/<name>.fmu, instead of a neck.
+    #[arg(long, value_name = "FILE", requires = "osim")]
+    config: Option<PathBuf>,
     /// Use the already built target/fmu-lib/libaviator_neck.so instead of running cargo.
     #[arg(long)]
     no_build: bool,
@@ -227,9 +238,9 @@ fn package<M: FmuModel>(
     description: Description<M>,
     resources: Vec<(String, Vec<u8>, u32)>,
 ) -> Result<(), BuildError> {
-    let id = M::IDENTIFIER;
+    let id = description.identifier.clone();
     if args.write_model_description {
-        return write_model_description(root, id, &description.model_description);
+        return write_model_description(root, &id, &description.model_description);
     }
     let lib = library(root, args)?;
     let mut entries = vec![
@@ -280,6 +291,102 @@ fn run_neck(root: &Path, args: &Args) -> Result<(), BuildError> {
     package(root, args, description, files)?;
     if !args.write_model_description {
         println!("fmu-build: neck model {}", model.name);
+    }
+    Ok(())
+}
+
+/// The licence of a user's model: --license, else the one `LICENSE*` file beside the model.
+fn task_license(args: &Args, osim: &Path) -> Result<PathBuf, BuildError> {
+    if let Some(p) = &args.license {
+        return if p.is_file() {
+            Ok(p.clone())
+        } else {
+            Err(BuildError::Data(format!(
+                "--license {} does not exist",
+                p.display()
+            )))
+        };
+    }
+    let dir = osim.parent().unwrap_or(Path::new("."));
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| BuildError::Data(format!("{} cannot be read: {e}", dir.display())))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.is_file()
+                && p.file_name()
+                    .is_some_and(|n| n.to_string_lossy().starts_with("LICENSE"))
+        })
+        .collect();
+    found.sort();
+    match found.len() {
+        1 => Ok(found.remove(0)),
+        0 => Err(BuildError::Data(format!(
+            "{} holds no LICENSE* file for {}: give the model's licence with --license",
+            dir.display(),
+            osim.display()
+        ))),
+        _ => Err(BuildError::Data(format!(
+            "{} holds several LICENSE* files ({}): choose the model's with --license",
+            dir.display(),
+            found
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ))),
+    }
+}
+
+fn run_task(root: &Path, args: &Args, config: &Path) -> Result<(), BuildError> {
+    if args.model != ModelChoice::AviatorNeck {
+        return Err(BuildError::Data(
+            "--config packages a user's model: leave --model out".into(),
+        ));
+    }
+    let osim = args
+        .osim
+        .clone()
+        .expect("clap requires --osim with --config");
+    for f in [&osim, &config.to_path_buf()] {
+        if !f.is_file() {
+            return Err(BuildError::Data(format!("{} does not exist", f.display())));
+        }
+    }
+    let license = task_license(args, &osim)?;
+    let data = TaskData::read(&osim, config).map_err(|e| BuildError::Describe(e.to_string()))?;
+    let description =
+        Description::<OsimTask>::of(&data).map_err(|e| BuildError::Describe(e.to_string()))?;
+    let name_of = |p: &Path| {
+        p.file_name()
+            .expect("a file")
+            .to_string_lossy()
+            .into_owned()
+    };
+    let files = vec![
+        (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
+        (
+            format!("resources/{}", name_of(&license)),
+            read(&license)?,
+            0o644,
+        ),
+        (format!("resources/{CONFIG_FILE}"), read(config)?, 0o644),
+    ];
+    package(root, args, description, files)?;
+    if !args.write_model_description {
+        let s = data.spec();
+        println!(
+            "fmu-build: task {} on {} ({} controlled, {} loads, {} muscles)",
+            s.name,
+            s.model.name,
+            s.controlled.len(),
+            s.loads.len(),
+            s.model.muscles.len()
+        );
     }
     Ok(())
 }
@@ -406,6 +513,9 @@ fn run(args: &Args) -> Result<(), BuildError> {
     let root = repo_root();
     if let Some(ssd) = &args.ssp {
         return run_ssp(&root, ssd);
+    }
+    if let Some(config) = &args.config {
+        return run_task(&root, args, config);
     }
     match args.model {
         ModelChoice::AviatorNeck => run_neck(&root, args),

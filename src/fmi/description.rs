@@ -64,9 +64,19 @@ fn bounds_attr<M: FmuModel>(v: &Variable<M>) -> String {
 
 /// The modelDescription.xml of `M` with this table, its data named `model_name`.
 pub fn model_description_xml<M: FmuModel>(table: &VariableTable<M>, model_name: &str) -> String {
+    model_description_xml_as(table, model_name, M::IDENTIFIER, M::LICENSE)
+}
+
+/// As [`model_description_xml`], with this `modelIdentifier` and `license` (those of the data,
+/// [`FmuModel::identifier`] and [`FmuModel::license`]).
+pub fn model_description_xml_as<M: FmuModel>(
+    table: &VariableTable<M>,
+    model_name: &str,
+    identifier: &str,
+    license: &str,
+) -> String {
     let mut x = String::new();
     let version = env!("CARGO_PKG_VERSION");
-    let identifier = M::IDENTIFIER;
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
@@ -76,7 +86,7 @@ pub fn model_description_xml<M: FmuModel>(table: &VariableTable<M>, model_name: 
          numberOfEventIndicators=\"0\">",
         table.guid(),
         xml_escape(&M::description(model_name)),
-        xml_escape(M::LICENSE),
+        xml_escape(license),
     );
     let _ = writeln!(
         x,

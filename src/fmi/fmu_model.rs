@@ -47,6 +47,16 @@ pub trait FmuModel: Sized + Copy + Debug + PartialEq + Default + 'static {
     /// The names of the parts of [`FmuModel::State`], in the order of [`FmuModel::state_shape`].
     const STATE_PARTS: &'static [&'static str];
 
+    /// `modelIdentifier` with `data`: [`FmuModel::IDENTIFIER`] unless the data names its own
+    /// (a user's task, whose config names the FMU).
+    fn identifier(_data: &Self::Data) -> String {
+        Self::IDENTIFIER.to_string()
+    }
+    /// `license` attribute with `data`: [`FmuModel::LICENSE`] unless the data has its own.
+    fn license(_data: &Self::Data) -> String {
+        Self::LICENSE.to_string()
+    }
+
     /// Reads the model's data from the FMU's resources folder.
     fn load(resource_dir: &Path) -> Result<Self::Data, ResourceError>;
     /// A short name of the data for the descriptions (the neck: the model's name).

@@ -4,6 +4,7 @@
 //! * [`models`]: the models the library serves and `fmi2Instantiate`'s choice by GUID;
 //! * [`fmu_model`]: what a served model provides ([`FmuModel`]); [`neck`] (AviatorNeck, the
 //!   [`crate::sim::Simulator`]) and [`g_profile_source`] (GProfileSource, a +Gz profile);
+//! * [`osim_task`]: a user's OpenSim model and config (OsimTask, [`crate::osim_task`]);
 //! * [`component`]: an instance of any model as the exported functions see it;
 //! * [`instance`]: one instance: values, simulator, outputs, saved states;
 //! * [`state_machine`]: the allowed calls per state;
@@ -28,6 +29,7 @@ pub mod instance;
 pub mod logging;
 pub mod models;
 pub mod neck;
+pub mod osim_task;
 pub mod resources;
 pub mod state_machine;
 #[cfg(test)]
@@ -53,6 +55,8 @@ pub struct Description<M: FmuModel = neck::AviatorNeck> {
     pub model_description: String,
     /// documentation/index.html.
     pub documentation: String,
+    /// `modelIdentifier`: the FMU's and its shared library's name.
+    pub identifier: String,
 }
 
 impl Description {
@@ -68,10 +72,17 @@ impl<M: FmuModel> Description<M> {
     pub fn of(data: &M::Data) -> Result<Self, instance::InstantiateError> {
         let table = instance::table_of::<M>(data)?;
         let name = M::data_name(data);
+        let identifier = M::identifier(data);
         Ok(Description {
-            model_description: description::model_description_xml(&table, &name),
+            model_description: description::model_description_xml_as(
+                &table,
+                &name,
+                &identifier,
+                &M::license(data),
+            ),
             documentation: M::documentation(&table, &name),
             table,
+            identifier,
         })
     }
 }

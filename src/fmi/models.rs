@@ -13,6 +13,7 @@ use super::fmu_model::FmuModel;
 use super::g_profile_source::GProfileSource;
 use super::instance::Instance;
 use super::neck::AviatorNeck;
+use super::osim_task::OsimTask;
 
 /// What `fmi2Instantiate` was given, once checked.
 #[derive(Debug, Clone, Copy)]
@@ -46,11 +47,13 @@ pub enum Refusal {
 /// An instance of `M` if the request's GUID is `M`'s, else why not.
 pub type Instantiator = fn(&Request) -> Result<Box<dyn Component>, Refusal>;
 
-/// Every served model: those that need no resources first (cheap to try), then the elbow (which
-/// looks for its own MoBL-ARMS 41 file only), the neck (the default, whose reasons a host with a
-/// wrong GUID sees) last.
+/// Every served model: those that need no resources first (cheap to try), then a user's task
+/// (which needs its config, `task.toml`, before it reads any model, and so comes before the elbow,
+/// whose MoBL-ARMS 41 file a task may carry too), the elbow (which looks for its own MoBL-ARMS 41
+/// file only), the neck (the default, whose reasons a host with a wrong GUID sees) last.
 pub const MODELS: &[(&str, Instantiator)] = &[
     (GProfileSource::IDENTIFIER, instantiate::<GProfileSource>),
+    (OsimTask::IDENTIFIER, instantiate::<OsimTask>),
     (ElbowFatigue::IDENTIFIER, instantiate::<ElbowFatigue>),
     (AviatorNeck::IDENTIFIER, instantiate::<AviatorNeck>),
 ];

@@ -259,6 +259,9 @@ pub enum TableError {
 #[derive(Debug, Clone)]
 pub struct VariableTable<M: FmuModel = AviatorNeck> {
     variables: Vec<Variable<M>>,
+    /// Digest of data the rows do not show (a user's model and config), part of the GUID;
+    /// empty for the project's own models.
+    content: String,
 }
 
 /// An identifier in FMI's structured-name grammar: a B-name as is, anything else as a Q-name
@@ -395,7 +398,17 @@ impl<M: FmuModel> VariableTable<M> {
                 kind,
             })
             .collect();
-        Ok(VariableTable { variables })
+        Ok(VariableTable {
+            variables,
+            content: String::new(),
+        })
+    }
+
+    /// The same table whose GUID also covers `content` (a digest of the data behind the rows,
+    /// so that two models with the same variables get different GUIDs).
+    pub fn with_content(mut self, content: &str) -> Self {
+        self.content = content.to_string();
+        self
     }
 
     /// Every variable, in value-reference order.
@@ -444,13 +457,18 @@ impl<M: FmuModel> VariableTable<M> {
         s
     }
 
-    /// SHA-256 of the canonical table text and the crate version.
+    /// SHA-256 of the canonical table text and the crate version (and the content digest of
+    /// [`VariableTable::with_content`], if any).
     pub fn digest(&self) -> [u8; 32] {
         let mut h = Sha256::new();
         h.update(b"aviator-neck ");
         h.update(env!("CARGO_PKG_VERSION").as_bytes());
         h.update(b"\n");
         h.update(self.canonical_text().as_bytes());
+        if !self.content.is_empty() {
+            h.update(b"content ");
+            h.update(self.content.as_bytes());
+        }
         h.finalize().into()
     }
 
