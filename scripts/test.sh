@@ -17,6 +17,9 @@ if [ -f fmu-build/src/main.rs ] && grep -q "fn main" fmu-build/src/main.rs && [ 
   cargo run --release -q -p fmu-build
   # ElbowFatigue.fmu from the library just built (tests/fmi_elbow.rs, tests/python/test_fmpy.py)
   cargo run --release -q -p fmu-build -- --model elbow --no-build
+  # A user's own model (docs/own-model.md; tests/fmi_osim_task.rs, tests/python/test_fmpy_own_model.py)
+  cargo run --release -q -p fmu-build -- --osim data/arm26/arm26.osim \
+    --config examples/own-model/arm26.toml --no-build
 fi
 step "cargo test"
 cargo test --workspace --release

@@ -1,12 +1,14 @@
 //! The committed modelDescription/AviatorNeck.xml (and GProfileSource.xml and ElbowFatigue.xml,
-//! the other models the library serves) is exactly what the code generates, it parses
+//! the other models the library serves, and Arm26Hold.xml, a user's task: the arm26 example
+//! config of docs/own-model.md) is exactly what the code generates, it parses
 //! with the `fmi` crate's FMI 2.0 schema, and it obeys the spec rules no validator checks
 //! (docs/fmi.md §2.1 faults I, N, O, P): VRs unique per base type, no `initial` on inputs,
 //! InitialUnknowns in index order, dependencies only on Knowns.
 //!
 //! Regenerate the committed copy on purpose with
 //! `cargo run --release -p fmu-build -- --write-model-description` (add `--model g-profile`
-//! for GProfileSource.xml, `--model elbow` for ElbowFatigue.xml).
+//! for GProfileSource.xml, `--model elbow` for ElbowFatigue.xml, `--osim data/arm26/arm26.osim
+//! --config examples/own-model/arm26.toml` for Arm26Hold.xml).
 
 mod fmi_support;
 
@@ -18,6 +20,7 @@ use fmi::fmi2::schema::{Causality, Fmi2ModelDescription};
 use aviator_neck::fmi::Description;
 use aviator_neck::fmi::elbow::{ElbowData, ElbowFatigue};
 use aviator_neck::fmi::g_profile_source::GProfileSource;
+use aviator_neck::fmi::osim_task::{OsimTask, TaskData};
 use aviator_neck::model::packaged::PackagedModel;
 
 /// The committed modelDescription of the model `identifier`.
@@ -28,7 +31,7 @@ fn committed_of(identifier: &str) -> String {
     );
     std::fs::read_to_string(&path).unwrap_or_else(|e| {
         panic!(
-            "{path}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description` (with `--model g-profile` for GProfileSource, `--model elbow` for ElbowFatigue)"
+            "{path}: {e}; generate it with `cargo run --release -p fmu-build -- --write-model-description` (with `--model g-profile` for GProfileSource, `--model elbow` for ElbowFatigue, `--osim data/arm26/arm26.osim --config examples/own-model/arm26.toml` for Arm26Hold)"
         )
     })
 }
@@ -57,6 +60,20 @@ fn models() -> Vec<(&'static str, String, String)> {
             committed_of("ElbowFatigue"),
             Description::<ElbowFatigue>::of(
                 &ElbowData::read(&PackagedModel::MoblArms41.osim()).unwrap(),
+            )
+            .unwrap()
+            .model_description,
+        ),
+        (
+            "Arm26Hold",
+            committed_of("Arm26Hold"),
+            Description::<OsimTask>::of(
+                &TaskData::read(
+                    &PackagedModel::Arm26.osim(),
+                    &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                        .join("examples/own-model/arm26.toml"),
+                )
+                .unwrap(),
             )
             .unwrap()
             .model_description,

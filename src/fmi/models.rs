@@ -149,6 +149,24 @@ mod tests {
         assert_eq!(c.guid(), elbow);
         assert!(c.as_any().is::<Instance<ElbowFatigue>>());
         assert!(instantiate_by_guid(&request(&elbow, &neck_dir)).is_err());
+        // A user's task: its config beside its model picks OsimTask; a task on MoBL-ARMS 41
+        // leaves the elbow's GUID to the elbow.
+        let task_dir = tempfile::tempdir().unwrap();
+        let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/own-model");
+        std::fs::copy(&mobl, task_dir.path().join("MOBL_ARMS_41.osim")).unwrap();
+        std::fs::copy(
+            examples.join("mobl-arms-41-7m.toml"),
+            task_dir.path().join(crate::fmi::osim_task::CONFIG_FILE),
+        )
+        .unwrap();
+        let data = OsimTask::load(task_dir.path()).unwrap();
+        let task = table_of::<OsimTask>(&data).unwrap().guid();
+        let c = instantiate_by_guid(&request(&task, task_dir.path())).unwrap();
+        assert_eq!(c.guid(), task);
+        assert!(c.as_any().is::<Instance<OsimTask>>());
+        let c = instantiate_by_guid(&request(&elbow, task_dir.path())).unwrap();
+        assert!(c.as_any().is::<Instance<ElbowFatigue>>());
+        assert!(instantiate_by_guid(&request(&task, &neck_dir)).is_err());
         let m = instantiate_by_guid(&request("{wrong}", &neck_dir))
             .err()
             .expect("refused");

@@ -431,7 +431,10 @@ impl TaskSpec {
             {
                 return Err(bad(
                     &rkey,
-                    format!("[{}, {}] {u}", range[0], range[1]),
+                    format!(
+                        "[{}, {}] {u} is not an increasing range inside the coordinate's",
+                        range[0], range[1]
+                    ),
                     format!(
                         "[lo, hi] with lo < hi inside the coordinate's range [{}, {}] {u}",
                         file_range[0], file_range[1]

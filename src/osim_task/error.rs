@@ -34,7 +34,7 @@ pub enum TaskError {
     #[error(transparent)]
     Osim(#[from] OsimError),
     /// The model carries forces the task would not apply (class, name and line of the first).
-    #[error(transparent)]
+    #[error("{0}; in a task config, list the muscles to use (key `muscles`)")]
     Unapplied(#[from] UnappliedForcesError),
     /// Kinematics or inverse dynamics refused the model or the state.
     #[error(transparent)]
