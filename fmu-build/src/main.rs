@@ -15,7 +15,7 @@
 //!
 //! `--osim FILE --config FILE` packages a user's OpenSim model as a quasi-static fatigable task
 //! (docs/own-model.md): `target/fmu/<name>.fmu`, `<name>` the config's, with the library as
-//! binaries/linux64/<name>.so and resources/ holding the model, its licence (the one LICENSE*
+//! `binaries/linux64/<name>.so` and resources/ holding the model, its licence (the one LICENSE*
 //! file of the model's folder, or --license) and the config as `task.toml`. Without --config,
 //! --osim packages another neck file as AviatorNeck.
 //!
@@ -75,7 +75,7 @@ struct Args {
     #[arg(long)]
     license: Option<PathBuf>,
     /// A task config (docs/own-model.md): package --osim as a user's quasi-static fatigable task,
-    /// target/fmu/<name>.fmu, instead of a neck.
+    /// `target/fmu/<name>.fmu`, instead of a neck.
     #[arg(long, value_name = "FILE", requires = "osim")]
     config: Option<PathBuf>,
     /// Use the already built target/fmu-lib/libaviator_neck.so instead of running cargo.

@@ -161,10 +161,10 @@ mod tests {
         .unwrap();
         let data = OsimTask::load(task_dir.path()).unwrap();
         let task = table_of::<OsimTask>(&data).unwrap().guid();
-        let c = instantiate_by_guid(&request(&task, task_dir.path())).unwrap();
+        let mut c = instantiate_by_guid(&request(&task, task_dir.path())).unwrap();
         assert_eq!(c.guid(), task);
         assert!(c.as_any().is::<Instance<OsimTask>>());
-        let c = instantiate_by_guid(&request(&elbow, task_dir.path())).unwrap();
+        let mut c = instantiate_by_guid(&request(&elbow, task_dir.path())).unwrap();
         assert!(c.as_any().is::<Instance<ElbowFatigue>>());
         assert!(instantiate_by_guid(&request(&task, &neck_dir)).is_err());
         let m = instantiate_by_guid(&request("{wrong}", &neck_dir))

@@ -213,7 +213,7 @@ impl TaskEngine {
         for (l, &m) in self.spec.loads.iter().zip(masses) {
             let p = self.ws.x_ground_body[l.body].transform_point(&l.point);
             let weight = SpatialForce::from_point_force(&p, &(m * model.gravity));
-            self.f_ext[l.body] = self.f_ext[l.body] + weight;
+            self.f_ext[l.body] += weight;
         }
         rnea(
             model,
