@@ -2,7 +2,8 @@
 //! configs build; the required moment is the derivative of the potential energy; with one muscle
 //! under Σ F² the muscle's moment is the required one; a heavier dumbbell fails sooner; config
 //! errors name the key, the file and the allowed values; forces the task would not apply are
-//! refused with class, name and line.
+//! refused with class, name and line; the MoBL-ARMS 41 7M config gives `elbow::ElbowAtAngle`'s
+//! required moment and moment arms.
 
 use std::path::PathBuf;
 
@@ -207,4 +208,39 @@ fn forces_the_task_would_not_apply_are_refused_with_class_name_and_line() {
     let mut e = TaskEngine::new(spec).unwrap();
     let i = e.evaluate(&[50f64.to_radians()], &[5.0]).unwrap();
     assert!(i.required[0] > 0.0 && !i.failed(), "{i:?}");
+}
+
+#[test]
+fn the_mobl_7m_config_gives_the_elbow_modules_required_moment_and_moment_arms() {
+    // The same model and posture reached two ways: the config's preset and couplers, and
+    // elbow::ElbowAtAngle (ArmPosture::MICHAUD_2023, the dumbbell through its own RNEA).
+    use aviator_neck::elbow::ElbowAtAngle;
+    let spec = TaskSpec::from_files(
+        &PackagedModel::MoblArms41.osim(),
+        &example("mobl-arms-41-7m.toml"),
+    )
+    .unwrap();
+    let names: Vec<String> = spec.model.muscles.iter().map(|m| m.name.clone()).collect();
+    let mut e = TaskEngine::new(spec).unwrap();
+    for (deg, mass) in [(20.0f64, 0.0), (50.0, 10.0), (110.0, 4.5)] {
+        let angle = deg.to_radians();
+        let at = ElbowAtAngle::mobl(angle).unwrap();
+        let i = e.evaluate(&[angle], &[mass]).unwrap();
+        let want = at.required_moment(mass);
+        assert!(
+            (i.required[0] - want).abs() <= 1e-9 * (1.0 + want.abs()),
+            "{deg} deg, {mass} kg: task {} N·m, elbow {want} N·m",
+            i.required[0]
+        );
+        let muscles = ElbowAtAngle::mobl(angle).unwrap().muscles;
+        assert_eq!(muscles.len(), names.len());
+        for (k, name) in names.iter().enumerate() {
+            assert_eq!(&muscles[k].hill.name, name);
+            let (a, b) = (i.moment_arm[(k, 0)], muscles[k].moment_arm);
+            assert!(
+                (a - b).abs() <= 1e-12,
+                "{name} at {deg} deg: {a} m vs {b} m"
+            );
+        }
+    }
 }
