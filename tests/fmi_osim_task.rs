@@ -1,10 +1,12 @@
 //! A user's own model as an FMU: `fmu-build --osim data/arm26/arm26.osim --config
 //! examples/own-model/arm26.toml` packages Arm26Hold.fmu, which the `fmi` crate's FMI 2.0
 //! importer loads; a held dumbbell gives the core `TaskEngine`'s numbers to 1e-9, a heavier one
-//! fails sooner, and the GUID follows the model's and the config's contents.
+//! fails sooner, the GUID follows the model's and the config's contents, and a bad config is
+//! refused with its key and a non-zero exit.
 //!
-//! The test runs the packager itself (`cargo run --release -p fmu-build`, which also builds the
-//! FMU's library when it is stale).
+//! The test runs the packager itself: the `fmu-build` binary and FMU library that `cargo run
+//! --release -p fmu-build` last built (scripts/test.sh builds them before the tests); a stale
+//! FMU shows as a GUID that differs from the code's.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -30,24 +32,41 @@ fn config() -> PathBuf {
     root().join("examples/own-model/arm26.toml")
 }
 
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+}
+
+/// The packager as `cargo run --release -p fmu-build` last built it, with `--no-build` (the FMU's
+/// library as it last built it): running cargo from here would rebuild the crate with
+/// fmu-build's features and make the next `cargo test` rebuild it back.
+fn fmu_build() -> std::process::Command {
+    let exe = target_dir().join("release").join("fmu-build");
+    assert!(
+        exe.is_file(),
+        "{} does not exist: run `cargo run --release -p fmu-build -- --osim \
+         data/arm26/arm26.osim --config examples/own-model/arm26.toml` first (scripts/test.sh does)",
+        exe.display()
+    );
+    let mut c = std::process::Command::new(exe);
+    c.current_dir(root()).arg("--no-build");
+    c
+}
+
 /// Packages the arm26 example once per test run and returns the FMU's path.
 fn packaged() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
-        let status = std::process::Command::new(env!("CARGO"))
-            .current_dir(root())
-            .args(["run", "--release", "-q", "-p", "fmu-build", "--", "--osim"])
+        let status = fmu_build()
+            .arg("--osim")
             .arg(PackagedModel::Arm26.osim())
             .arg("--config")
             .arg(config())
             .status()
-            .expect("cargo runs");
+            .expect("fmu-build runs");
         assert!(status.success(), "fmu-build failed: {status}");
-        let fmu = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root().join("target"))
-            .join("fmu")
-            .join("Arm26Hold.fmu");
+        let fmu = target_dir().join("fmu").join("Arm26Hold.fmu");
         assert!(fmu.is_file(), "{} was not written", fmu.display());
         fmu
     })
@@ -139,6 +158,7 @@ fn a_held_dumbbell_gives_the_core_engines_numbers() {
     let per_step = (H / INTERNAL).round() as usize;
     let mut failed_at = None;
     let mut largest = 0.0f64;
+    let mut reserve_held = 0.0f64;
     for k in 0..3000 {
         inst.do_step(k as f64 * H, H, true).unwrap();
         engine.evaluate(&[angle], &[mass]).unwrap();
@@ -160,13 +180,21 @@ fn a_held_dumbbell_gives_the_core_engines_numbers() {
         if fmu_failed && failed_at.is_none() {
             failed_at = Some((k + 1) as f64 * H);
         }
+        if failed_at.is_none() {
+            reserve_held = reserve_held.max(fmu[1].abs());
+        }
     }
     let mf: f64 = (0..MUSCLES.len())
         .map(|k| read(&import, &mut inst).0[6 + 5 * k])
         .sum();
     assert!(mf > 0.5, "fatigue sum {mf}");
     let t = failed_at.expect("6 kg at 90 deg fails within 300 s");
-    println!("6 kg at 90 deg: task_failed at {t:.1} s; largest FMU-core difference {largest:e}");
+    println!(
+        "6 kg at 90 deg: required {:.3} N·m, reserve at the start {:.1e} N·m and at most \
+         {reserve_held:.1e} N·m before task_failed at {t:.1} s; largest FMU-core difference \
+         {largest:e}",
+        y0[0], y0[1]
+    );
 }
 
 fn time_to_failure(import: &Fmi2Import, mass: f64) -> f64 {
@@ -217,4 +245,32 @@ fn the_guid_follows_the_model_and_the_config() {
     );
     assert_ne!(stronger, osim, "the file has the BRA's F0 as expected");
     assert_ne!(guid(&stronger, &text), base);
+}
+
+#[test]
+fn fmu_build_refuses_a_bad_config_naming_the_key_with_a_nonzero_exit() {
+    packaged();
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    let text = std::fs::read_to_string(config()).unwrap();
+    std::fs::write(
+        &bad,
+        text.replace(r#"body = "r_ulna_radius_hand""#, r#"body = "r_hand""#),
+    )
+    .unwrap();
+    let out = fmu_build()
+        .arg("--osim")
+        .arg(PackagedModel::Arm26.osim())
+        .arg("--config")
+        .arg(&bad)
+        .output()
+        .expect("fmu-build runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("bad.toml: load[0].body")
+            && stderr.contains("\"r_hand\"")
+            && stderr.contains("base, r_humerus, r_ulna_radius_hand"),
+        "{stderr}"
+    );
 }

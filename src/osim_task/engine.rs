@@ -24,8 +24,9 @@ use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::spatial::SpatialForce;
 
 /// A reserve carries load when it exceeds this fraction of its coordinate's required generalized
-/// force, or of 1 N·m (or N) if that is larger (1). While the muscles suffice a reserve carries
-/// ~1e-8 N·m (the load-sharing weight 1e6 makes it negligible; docs/own-model.md).
+/// force, or of 1 N·m (or N) if that is larger (1). Far from the muscles' limits a reserve carries
+/// ~1e-8 N·m (the load-sharing weight 1e6 makes it negligible); near them it rises smoothly
+/// through this tolerance (docs/own-model.md).
 pub const RESERVE_TOLERANCE: f64 = 1e-3;
 
 /// One instant of the task.
