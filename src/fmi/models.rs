@@ -13,6 +13,7 @@ use super::fmu_model::FmuModel;
 use super::g_profile_source::GProfileSource;
 use super::instance::Instance;
 use super::neck::AviatorNeck;
+use super::osim_task::OsimTask;
 
 /// What `fmi2Instantiate` was given, once checked.
 #[derive(Debug, Clone, Copy)]
@@ -46,11 +47,13 @@ pub enum Refusal {
 /// An instance of `M` if the request's GUID is `M`'s, else why not.
 pub type Instantiator = fn(&Request) -> Result<Box<dyn Component>, Refusal>;
 
-/// Every served model: those that need no resources first (cheap to try), then the elbow (which
-/// looks for its own MoBL-ARMS 41 file only), the neck (the default, whose reasons a host with a
-/// wrong GUID sees) last.
+/// Every served model: those that need no resources first (cheap to try), then a user's task
+/// (which needs its config, `task.toml`, before it reads any model, and so comes before the elbow,
+/// whose MoBL-ARMS 41 file a task may carry too), the elbow (which looks for its own MoBL-ARMS 41
+/// file only), the neck (the default, whose reasons a host with a wrong GUID sees) last.
 pub const MODELS: &[(&str, Instantiator)] = &[
     (GProfileSource::IDENTIFIER, instantiate::<GProfileSource>),
+    (OsimTask::IDENTIFIER, instantiate::<OsimTask>),
     (ElbowFatigue::IDENTIFIER, instantiate::<ElbowFatigue>),
     (AviatorNeck::IDENTIFIER, instantiate::<AviatorNeck>),
 ];
@@ -146,6 +149,24 @@ mod tests {
         assert_eq!(c.guid(), elbow);
         assert!(c.as_any().is::<Instance<ElbowFatigue>>());
         assert!(instantiate_by_guid(&request(&elbow, &neck_dir)).is_err());
+        // A user's task: its config beside its model picks OsimTask; a task on MoBL-ARMS 41
+        // leaves the elbow's GUID to the elbow.
+        let task_dir = tempfile::tempdir().unwrap();
+        let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/own-model");
+        std::fs::copy(&mobl, task_dir.path().join("MOBL_ARMS_41.osim")).unwrap();
+        std::fs::copy(
+            examples.join("mobl-arms-41-7m.toml"),
+            task_dir.path().join(crate::fmi::osim_task::CONFIG_FILE),
+        )
+        .unwrap();
+        let data = OsimTask::load(task_dir.path()).unwrap();
+        let task = table_of::<OsimTask>(&data).unwrap().guid();
+        let mut c = instantiate_by_guid(&request(&task, task_dir.path())).unwrap();
+        assert_eq!(c.guid(), task);
+        assert!(c.as_any().is::<Instance<OsimTask>>());
+        let mut c = instantiate_by_guid(&request(&elbow, task_dir.path())).unwrap();
+        assert!(c.as_any().is::<Instance<ElbowFatigue>>());
+        assert!(instantiate_by_guid(&request(&task, &neck_dir)).is_err());
         let m = instantiate_by_guid(&request("{wrong}", &neck_dir))
             .err()
             .expect("refused");
