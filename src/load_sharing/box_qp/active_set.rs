@@ -239,19 +239,21 @@ impl BoxQp {
         ws.tau_free.copy_from_slice(&ws.rhs);
         cholesky_solve_in_place(&self.m, n_c, &mut ws.rhs);
         let scale = 1.0 + ws.tau_free.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+        let mut last = f64::INFINITY;
         for _ in 0..REFINEMENT_STEPS {
             // ρ = τ' − λ/w_res − Σ_free Rᵢ (Rᵢᵀλ)/wᵢ, the residual of M λ = τ'.
             kernels::free_torque(d, &self.state, &ws.rhs, &mut ws.refine);
             for ((c, &t), &l) in ws.refine.iter_mut().zip(&ws.tau_free).zip(&ws.rhs) {
                 *c = t - l / d.w_res - *c;
             }
-            if ws
-                .refine
-                .iter()
-                .all(|c| c.abs() <= 4.0 * f64::EPSILON * scale)
-            {
+            let worst = ws.refine.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+            // Done at round-off, or once a step no longer halves the residual (Wilkinson's
+            // rule, as LAPACK's dgerfs stops): when many muscles are at a bound, M's condition
+            // leaves 1e-12 to 1e-9 however many steps follow.
+            if worst <= 4.0 * f64::EPSILON * scale || 2.0 * worst > last {
                 break;
             }
+            last = worst;
             cholesky_solve_in_place(&self.m, n_c, &mut ws.refine);
             for (l, c) in ws.rhs.iter_mut().zip(&ws.refine) {
                 *l += c;
