@@ -5,10 +5,9 @@
 /// Factors the n×n SPD matrix `a` (column-major; only the lower triangle is read) into L·Lᵀ,
 /// writing L into the lower triangle. Returns false if a pivot is not positive and finite.
 ///
-/// Right-looking: once column k of L is known it is subtracted from the trailing columns, so
-/// every inner loop runs down a contiguous column. Each entry still receives its subtractions
-/// `l_ik·l_jk` in the order k = 0, 1, … and its division last, as the textbook row-by-row
-/// (left-looking) order gives them: the same L to the bit.
+/// Each entry receives its subtractions `l_ik·l_jk` in the order k = 0, 1, … and its division
+/// last, as the textbook row-by-row (left-looking) order gives them: the same L to the bit
+/// whichever of the two forms below runs.
 pub(crate) fn cholesky_in_place(a: &mut [f64], n: usize) -> bool {
     by_size!(n, factor_fixed, factor_dynamic, (a, n))
 }
@@ -43,30 +42,67 @@ macro_rules! by_size {
 }
 use by_size;
 
-/// The factorization for a size known at compile time: the same operations in the same order as
-/// [`factor_dynamic`], unrolled, on N columns of N.
+/// The factorization for a size known at compile time: left-looking, column by column, the
+/// sums of up to eight rows side by side (vector lanes sharing each load of `l_jk`). The
+/// right-looking form of [`factor_dynamic`] took twice the instructions at N = 24: each of its
+/// N²/2 column updates is a short loop of its own, with the compiler's alias and remainder
+/// checks around it.
 fn factor_fixed<const N: usize>(a: &mut [f64], _n: usize) -> bool {
     let (cols, _) = a.as_chunks_mut::<N>();
     let cols: &mut [[f64; N]; N] = (&mut cols[..N]).try_into().expect("N columns");
-    for k in 0..N {
-        let d = cols[k][k];
+    for j in 0..N {
+        let (done, rest) = cols.split_at_mut(j);
+        let target = &mut rest[0];
+        let mut d = target[j];
+        for c in done.iter() {
+            d -= c[j] * c[j];
+        }
         if !(d > 0.0 && d.is_finite()) {
             return false;
         }
         let d = d.sqrt();
-        cols[k][k] = d;
-        for l in &mut cols[k][k + 1..] {
-            *l /= d;
+        target[j] = d;
+        let mut i = j + 1;
+        while i + 8 <= N {
+            rows_below::<N, 8>(done, j, i, d, target);
+            i += 8;
         }
-        let col = cols[k];
-        for j in k + 1..N {
-            let l_jk = col[j];
-            for i in j..N {
-                cols[j][i] -= col[i] * l_jk;
-            }
+        if i + 4 <= N {
+            rows_below::<N, 4>(done, j, i, d, target);
+            i += 4;
+        }
+        if i + 2 <= N {
+            rows_below::<N, 2>(done, j, i, d, target);
+            i += 2;
+        }
+        if i < N {
+            rows_below::<N, 1>(done, j, i, d, target);
         }
     }
     true
+}
+
+/// Rows i..i + B of column j of L: `(a_ij − Σ_k l_ik·l_jk) / d` over the finished columns
+/// `done`, the B sums side by side (vector lanes), each in the order k = 0, 1, …
+#[inline(always)]
+fn rows_below<const N: usize, const B: usize>(
+    done: &[[f64; N]],
+    j: usize,
+    i: usize,
+    d: f64,
+    target: &mut [f64; N],
+) {
+    let mut s: [f64; B] = target[i..i + B].try_into().expect("B rows");
+    for c in done {
+        let l_jk = c[j];
+        let rows: &[f64; B] = c[i..i + B].try_into().expect("B rows");
+        for (s, &l_ik) in s.iter_mut().zip(rows) {
+            *s -= l_ik * l_jk;
+        }
+    }
+    for (t, s) in target[i..i + B].iter_mut().zip(s) {
+        *t = s / d;
+    }
 }
 
 /// [`cholesky_solve_in_place`] for a size known at compile time, as [`solve_dynamic`] computes it.
@@ -90,6 +126,8 @@ fn solve_fixed<const N: usize>(l: &[f64], _n: usize, b: &mut [f64]) {
     }
 }
 
+/// Right-looking: once column k of L is known it is subtracted from the trailing columns, so
+/// every inner loop runs down a contiguous column.
 fn factor_dynamic(a: &mut [f64], n: usize) -> bool {
     for k in 0..n {
         let (done, rest) = a.split_at_mut((k + 1) * n);
