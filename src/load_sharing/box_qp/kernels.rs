@@ -82,7 +82,11 @@ pub(super) fn evaluate_dual(d: &BoxQpData, lambda: &[f64], out: DualOut) -> Dual
 
 /// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res, lower triangle, column-major.
 pub(super) fn newton_matrix(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
-    by_size!(d.tau.len(), newton_fixed, newton_dynamic, (m, d, state))
+    match d.tau.len() {
+        // The neck's rotations all independent: the banded sums in a local array.
+        24 => newton_banded::<24>(m, d, state),
+        n => by_size!(n, newton_fixed, newton_dynamic, (m, d, state)),
+    }
 }
 
 /// The clip of one muscle: force and state from u.
@@ -188,6 +192,36 @@ fn newton_fixed<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
             m[j + k * N] = if j >= k { acc[k][j] } else { 0.0 };
         }
         m[k + k * N] += 1.0 / d.w_res;
+    }
+}
+
+/// [`newton_dynamic`]'s sums, in the same order (the diagonal from 1/w_res, then the free
+/// muscles' bands), into a local N×N array: with the column also copied, the compiler knows
+/// that the short inner loops' stores cannot touch what they read, and drops its run-time
+/// overlap checks around each of them (a third of the instructions at N = 24).
+fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
+    let (cols, _) = d.r.as_chunks::<N>();
+    // acc[k][j], j ≥ k: column k, row j (column-major, as `m`).
+    let mut acc = [[0.0f64; N]; N];
+    for (k, row) in acc.iter_mut().enumerate() {
+        row[k] = 1.0 / d.w_res;
+    }
+    let muscles = cols.iter().zip(state).zip(d.inv_w).zip(d.band);
+    for (((col, s), &inv), &(a0, b0)) in muscles {
+        if *s != Bound::Free {
+            continue;
+        }
+        let col: [f64; N] = *col;
+        let (a0, b0) = (a0 as usize, b0 as usize);
+        for k in a0..b0 {
+            let a = col[k] * inv;
+            for (mj, &cj) in acc[k][k..b0].iter_mut().zip(&col[k..b0]) {
+                *mj += a * cj;
+            }
+        }
+    }
+    for (out, column) in m.chunks_exact_mut(N).zip(&acc) {
+        out.copy_from_slice(column);
     }
 }
 
@@ -353,22 +387,28 @@ fn shifted_dynamic(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
 
 /// τ' = τ − Σ_fixed Rᵢ Fᵢ, the torque left to the free forces.
 pub(super) fn fixed_rhs(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
-    by_size!(
-        d.tau.len(),
-        fixed_rhs_fixed,
-        fixed_rhs_dynamic,
-        (d, state, force, rhs)
-    )
+    match d.tau.len() {
+        24 => fixed_rhs_banded::<24>(d, state, force, rhs),
+        n => by_size!(
+            n,
+            fixed_rhs_fixed,
+            fixed_rhs_dynamic,
+            (d, state, force, rhs)
+        ),
+    }
 }
 
 /// out = Σ_free Rᵢ (Rᵢᵀλ)/wᵢ, the free forces' torque at λ.
 pub(super) fn free_torque(d: &BoxQpData, state: &[Bound], lambda: &[f64], out: &mut [f64]) {
-    by_size!(
-        d.tau.len(),
-        free_torque_fixed,
-        free_torque_dynamic,
-        (d, state, lambda, out)
-    )
+    match d.tau.len() {
+        24 => free_torque_banded::<24>(d, state, lambda, out),
+        n => by_size!(
+            n,
+            free_torque_fixed,
+            free_torque_dynamic,
+            (d, state, lambda, out)
+        ),
+    }
 }
 
 /// u = Rᵀλ; free forces clip(uᵢ/wᵢ); reserves r = τ − R·F. Returns how far the farthest free
@@ -381,12 +421,15 @@ pub(super) fn answer(
     force: &mut [f64],
     reserve: &mut [f64],
 ) -> f64 {
-    by_size!(
-        d.tau.len(),
-        answer_fixed,
-        answer_dynamic,
-        (d, state, lambda, u, force, reserve)
-    )
+    match d.tau.len() {
+        24 => answer_banded::<24>(d, state, lambda, u, force, reserve),
+        n => by_size!(
+            n,
+            answer_fixed,
+            answer_dynamic,
+            (d, state, lambda, u, force, reserve)
+        ),
+    }
 }
 
 fn fixed_rhs_fixed<const N: usize>(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
@@ -402,6 +445,27 @@ fn fixed_rhs_fixed<const N: usize>(d: &BoxQpData, state: &[Bound], force: &[f64]
     for ((r, &t), a) in rhs.iter_mut().zip(d.tau).zip(acc) {
         *r = t - a;
     }
+}
+
+/// [`fixed_rhs_dynamic`]'s sums, in the same order, in a local array (as [`newton_banded`]).
+fn fixed_rhs_banded<const N: usize>(
+    d: &BoxQpData,
+    state: &[Bound],
+    force: &[f64],
+    rhs: &mut [f64],
+) {
+    let (cols, _) = d.r.as_chunks::<N>();
+    let mut acc: [f64; N] = d.tau.try_into().expect("τ has n_coord entries");
+    let muscles = cols.iter().zip(state).zip(force).zip(d.band);
+    for (((col, s), &f), &(a0, b0)) in muscles {
+        if *s != Bound::Free {
+            let (a0, b0) = (a0 as usize, b0 as usize);
+            for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
+                *r -= a * f;
+            }
+        }
+    }
+    rhs.copy_from_slice(&acc);
 }
 
 fn fixed_rhs_dynamic(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f64]) {
@@ -439,6 +503,31 @@ fn free_torque_fixed<const N: usize>(
             let f = u * inv;
             for j in 0..N {
                 acc[j] += col[j] * f;
+            }
+        }
+    }
+    out.copy_from_slice(&acc);
+}
+
+/// [`free_torque_dynamic`]'s sums, in the same order, with λ and the torque in local arrays
+/// (as [`newton_banded`]).
+fn free_torque_banded<const N: usize>(
+    d: &BoxQpData,
+    state: &[Bound],
+    lambda: &[f64],
+    out: &mut [f64],
+) {
+    let (cols, _) = d.r.as_chunks::<N>();
+    let lam: [f64; N] = lambda.try_into().expect("λ has n_coord entries");
+    let mut acc = [0.0f64; N];
+    let muscles = cols.iter().zip(state).zip(d.inv_w).zip(d.band);
+    for (((col, s), &inv), &(a0, b0)) in muscles {
+        if *s == Bound::Free {
+            let (a0, b0) = (a0 as usize, b0 as usize);
+            let col = &col[a0..b0];
+            let f = dot(col, &lam[a0..]) * inv;
+            for (o, a) in acc[a0..b0].iter_mut().zip(col) {
+                *o += a * f;
             }
         }
     }
@@ -495,6 +584,40 @@ fn answer_fixed<const N: usize>(
     for ((r, &t), a) in reserve.iter_mut().zip(d.tau).zip(rf) {
         *r = t - a;
     }
+    outside
+}
+
+/// [`answer_dynamic`]'s sums, in the same order, with λ and the reserves in local arrays (as
+/// [`newton_banded`]).
+fn answer_banded<const N: usize>(
+    d: &BoxQpData,
+    state: &[Bound],
+    lambda: &[f64],
+    u: &mut [f64],
+    force: &mut [f64],
+    reserve: &mut [f64],
+) -> f64 {
+    let (cols, _) = d.r.as_chunks::<N>();
+    let lam: [f64; N] = lambda.try_into().expect("λ has n_coord entries");
+    let mut acc: [f64; N] = d.tau.try_into().expect("τ has n_coord entries");
+    let mut outside = 0.0f64;
+    for (i, col) in cols.iter().enumerate().take(u.len()) {
+        let (a0, b0) = d.band[i];
+        let (a0, b0) = (a0 as usize, b0 as usize);
+        let col = &col[a0..b0];
+        let ui = dot(col, &lam[a0..]);
+        u[i] = ui;
+        if state[i] == Bound::Free {
+            let x = ui * d.inv_w[i];
+            outside = outside.max(d.lo[i] - x).max(x - d.hi[i]);
+            force[i] = x.clamp(d.lo[i], d.hi[i]);
+        }
+        let f = force[i];
+        for (r, a) in acc[a0..b0].iter_mut().zip(col) {
+            *r -= a * f;
+        }
+    }
+    reserve.copy_from_slice(&acc);
     outside
 }
 
@@ -621,12 +744,30 @@ mod tests {
             let v = evaluate_dual(&d, &p.lambda, out);
             let mut m = vec![0.0; N_C * N_C];
             newton_matrix(&mut m, &d, &state);
+            // N_C = 24 takes the local-array form; the run-time-size one gives the same bits.
+            let mut m_dynamic = vec![0.0; N_C * N_C];
+            newton_dynamic(&mut m_dynamic, &d, &state);
+            assert_eq!(bits(&m), bits(&m_dynamic));
             let mut rhs = vec![0.0; N_C];
             fixed_rhs(&d, &state, &force, &mut rhs);
+            let mut rhs_dynamic = vec![0.0; N_C];
+            fixed_rhs_dynamic(&d, &state, &force, &mut rhs_dynamic);
+            assert_eq!(bits(&rhs), bits(&rhs_dynamic));
             let mut torque = vec![0.0; N_C];
             free_torque(&d, &state, &p.lambda, &mut torque);
+            let mut torque_dynamic = vec![0.0; N_C];
+            free_torque_dynamic(&d, &state, &p.lambda, &mut torque_dynamic);
+            assert_eq!(bits(&torque), bits(&torque_dynamic));
             let (mut u2, mut force2, mut reserve) = (vec![0.0; N_M], force.clone(), vec![0.0; N_C]);
             let outside = answer(&d, &state, &p.lambda, &mut u2, &mut force2, &mut reserve);
+            let (mut u3, mut force3, mut reserve3) =
+                (vec![0.0; N_M], force.clone(), vec![0.0; N_C]);
+            let outside3 =
+                answer_dynamic(&d, &state, &p.lambda, &mut u3, &mut force3, &mut reserve3);
+            assert_eq!(
+                [u2.clone(), force2.clone(), reserve.clone(), vec![outside]].map(|x| bits(&x)),
+                [u3, force3, reserve3, vec![outside3]].map(|x| bits(&x))
+            );
             let range: Vec<f64> = p.hi.iter().zip(&p.lo).map(|(h, l)| h - l).collect();
             let mut v_capped = vec![0.0; N_C];
             let c = Capped {
