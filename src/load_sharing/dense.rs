@@ -110,11 +110,17 @@ fn solve_fixed<const N: usize>(l: &[f64], _n: usize, b: &mut [f64]) {
     let (cols, _) = l.as_chunks::<N>();
     let cols: &[[f64; N]; N] = cols[..N].try_into().expect("N columns");
     let x: &mut [f64; N] = b.try_into().expect("N entries");
-    for k in 0..N {
-        x[k] /= cols[k][k];
-        let y_k = x[k];
-        for i in k + 1..N {
-            x[i] -= cols[k][i] * y_k;
+    if N > 12 && N % FORWARD_BLOCK == 0 {
+        for i0 in (0..N).step_by(FORWARD_BLOCK) {
+            forward_block(cols, x, i0);
+        }
+    } else {
+        for k in 0..N {
+            x[k] /= cols[k][k];
+            let y_k = x[k];
+            for i in k + 1..N {
+                x[i] -= cols[k][i] * y_k;
+            }
         }
     }
     for i in (0..N).rev() {
@@ -123,6 +129,32 @@ fn solve_fixed<const N: usize>(l: &[f64], _n: usize, b: &mut [f64]) {
             s -= cols[i][k] * x[k];
         }
         x[i] = s / cols[i][i];
+    }
+}
+
+/// Rows of the forward solve taken together by [`forward_block`].
+const FORWARD_BLOCK: usize = 8;
+
+/// Rows i0..i0 + [`FORWARD_BLOCK`] of L y = b (y over b in `x`, rows above i0 done): the finished
+/// rows' terms side by side (vector lanes), then the block's own triangle in order, so each
+/// y_i still receives its subtractions `l_ik·y_k` in the order k = 0, 1, … and its division
+/// last. At N = 24 the row-by-row loops' short inner loops cost twice the instructions.
+#[inline(always)]
+fn forward_block<const N: usize>(cols: &[[f64; N]; N], x: &mut [f64; N], i0: usize) {
+    const B: usize = FORWARD_BLOCK;
+    let mut s: [f64; B] = x[i0..i0 + B].try_into().expect("B rows");
+    for (col, &y_k) in cols[..i0].iter().zip(x.iter()) {
+        let rows: &[f64; B] = col[i0..i0 + B].try_into().expect("B rows");
+        for (s, &l_ik) in s.iter_mut().zip(rows) {
+            *s -= l_ik * y_k;
+        }
+    }
+    for t in 0..B {
+        let y = s[t] / cols[i0 + t][i0 + t];
+        x[i0 + t] = y;
+        for u in t + 1..B {
+            s[u] -= cols[i0 + t][i0 + u] * y;
+        }
     }
 }
 
