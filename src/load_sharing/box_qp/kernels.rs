@@ -353,12 +353,12 @@ fn capped_dynamic(
 /// `out` = τ − Σᵢ Rᵢ·F_minᵢ, subtracting muscle by muscle in order and skipping F_minᵢ = 0: the
 /// torque left to the shifted forces F − F_min of the min–max problem (N·m).
 pub(crate) fn shifted_torque(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
-    by_size!(
-        tau.len(),
-        shifted_fixed,
-        shifted_dynamic,
-        (r, tau, f_min, out)
-    )
+    match tau.len() {
+        // The same sums over whole columns: at 24 rows the fixed loop bounds take half the
+        // instructions.
+        24 => shifted_fixed::<24>(r, tau, f_min, out),
+        n => by_size!(n, shifted_fixed, shifted_dynamic, (r, tau, f_min, out)),
+    }
 }
 
 fn shifted_fixed<const N: usize>(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
@@ -722,6 +722,22 @@ mod tests {
             assert!(col[..a].iter().chain(&col[b..]).all(|&x| x == 0.0));
             assert!(col[a] != 0.0 && col[b - 1] != 0.0);
         }
+    }
+
+    /// At 24 rows the shifted torque takes the fixed-size loops: the same bits as the
+    /// run-time-size ones.
+    #[test]
+    fn shifted_torque_at_24_rows_matches_the_run_time_size_loops() {
+        let p = banded_problem();
+        let f_min: Vec<f64> =
+            p.lo.iter()
+                .enumerate()
+                .map(|(i, &l)| if i % 5 == 0 { 0.0 } else { l })
+                .collect();
+        let (mut fixed, mut dynamic) = (vec![0.0; N_C], vec![0.0; N_C]);
+        shifted_torque(&p.r, &p.tau, &f_min, &mut fixed);
+        shifted_dynamic(&p.r, &p.tau, &f_min, &mut dynamic);
+        assert_eq!(bits(&fixed), bits(&dynamic));
     }
 
     /// Every run-time-size kernel gives the same bits over the bands as over whole columns.
