@@ -110,7 +110,7 @@ fn solve_fixed<const N: usize>(l: &[f64], _n: usize, b: &mut [f64]) {
     let (cols, _) = l.as_chunks::<N>();
     let cols: &[[f64; N]; N] = cols[..N].try_into().expect("N columns");
     let x: &mut [f64; N] = b.try_into().expect("N entries");
-    if N > 12 && N % FORWARD_BLOCK == 0 {
+    if N > 12 && N.is_multiple_of(FORWARD_BLOCK) {
         for i0 in (0..N).step_by(FORWARD_BLOCK) {
             forward_block(cols, x, i0);
         }
