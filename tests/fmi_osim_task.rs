@@ -274,3 +274,32 @@ fn fmu_build_refuses_a_bad_config_naming_the_key_with_a_nonzero_exit() {
         "{stderr}"
     );
 }
+
+#[test]
+fn the_fmu_ships_the_model_its_licence_config_and_provenance() {
+    let path = packaged();
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let arm26 = PackagedModel::Arm26;
+    for (entry, file) in [
+        (format!("resources/{}", arm26.osim_name()), arm26.osim()),
+        (
+            format!("resources/{}", arm26.license_name()),
+            arm26.license(),
+        ),
+        ("resources/task.toml".to_string(), config()),
+        (
+            "resources/SOURCE.md".to_string(),
+            arm26.dir().join("SOURCE.md"),
+        ),
+    ] {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut zip
+                .by_name(&entry)
+                .unwrap_or_else(|_| panic!("{entry} missing from {}", path.display())),
+            &mut bytes,
+        )
+        .unwrap();
+        assert_eq!(bytes, std::fs::read(&file).unwrap(), "{entry}");
+    }
+}

@@ -380,7 +380,7 @@ fn run_task(root: &Path, args: &Args, config: &Path) -> Result<(), BuildError> {
             .to_string_lossy()
             .into_owned()
     };
-    let files = vec![
+    let mut files = vec![
         (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
         (
             format!("resources/{}", name_of(&license)),
@@ -389,6 +389,11 @@ fn run_task(root: &Path, args: &Args, config: &Path) -> Result<(), BuildError> {
         ),
         (format!("resources/{CONFIG_FILE}"), read(config)?, 0o644),
     ];
+    // The model's provenance and required citation travel with it when its folder has them.
+    let source = source_file(&osim);
+    if source.is_file() {
+        files.push((format!("resources/{SOURCE}"), read(&source)?, 0o644));
+    }
     package(root, args, description, files)?;
     if !args.write_model_description {
         let s = data.spec();
