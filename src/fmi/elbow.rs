@@ -14,6 +14,7 @@ use std::path::Path;
 
 use super::description::{html_escape, variable_rows_html};
 use super::fmu_model::FmuModel;
+use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic};
 use super::resources::ResourceError;
 use super::variables::{Kind, TableError, Unit, VariableTable};
 use crate::elbow::{
@@ -99,7 +100,7 @@ impl Default for Inputs {
 /// The outputs as one flat buffer, offsets given by the table's rows: required, available and
 /// reserve moments, then force, activation, MA, MR, MF of each muscle, then the elbow reaction's
 /// force and moment (x, y, z each, humerus axes), then `task_failed` (1, 0).
-pub type Outputs = Vec<f64>;
+pub type Outputs = FlatOutputs;
 
 /// Numbers per muscle in [`Outputs`].
 const PER_MUSCLE: usize = 5;
@@ -108,14 +109,8 @@ const MOMENTS: usize = 3;
 /// The elbow reaction's force and moment after the muscles in [`Outputs`].
 const REACTION: usize = 6;
 
-/// Time (s) and each actuator's [`MuscleFatigue::write_values`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct State {
-    /// The FMU's time (s).
-    pub time: f64,
-    /// [`MuscleFatigue::N_VALUES`] numbers per actuator.
-    pub fatigue: Vec<f64>,
-}
+/// Time (s) and each actuator's fatigue compartments.
+pub type State = FatigueState;
 
 /// The arm read from resources, tabulated: what every instance starts from.
 #[derive(Debug, Clone)]
@@ -148,11 +143,9 @@ pub struct Engine {
     outputs: Outputs,
 }
 
-fn elbow_error(e: ElbowError) -> SimError {
-    SimError::Model(e.to_string())
-}
+impl QuasiStatic for Engine {
+    type Error = ElbowError;
 
-impl Engine {
     /// Evaluates the instant at the inputs and writes the outputs.
     fn evaluate(&mut self) -> Result<(), ElbowError> {
         let model = self.parameters.model;
@@ -196,14 +189,29 @@ impl Engine {
         Ok(())
     }
 
-    fn write_state(&mut self) -> Result<(), SimError> {
-        let n = MuscleFatigue::N_VALUES;
-        for (k, m) in self.stepper.fatigue().iter().enumerate() {
-            m.write_values(&mut self.state.fatigue[n * k..n * (k + 1)])
-                .map_err(|e| SimError::BadState(e.to_string()))?;
-        }
-        Ok(())
+    fn step_fatigue(&mut self, dt: f64) -> Result<(), ElbowError> {
+        self.stepper.advance(dt)
     }
+
+    fn fatigue(&self) -> &[MuscleFatigue] {
+        self.stepper.fatigue()
+    }
+
+    fn set_fatigue(&mut self, fatigue: &[MuscleFatigue]) -> Result<(), ElbowError> {
+        self.stepper.set_fatigue(fatigue)
+    }
+
+    fn internal_step(&self) -> f64 {
+        self.parameters.internal_step
+    }
+
+    fn state_mut(&mut self) -> &mut State {
+        &mut self.state
+    }
+}
+
+fn elbow_error(e: ElbowError) -> SimError {
+    SimError::Model(e.to_string())
 }
 
 /// The elbow FMU.
@@ -583,7 +591,7 @@ humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs
             outputs: vec![0.0; MOMENTS + PER_MUSCLE * data.names.len() + REACTION + 1],
         };
         engine.evaluate().map_err(elbow_error)?;
-        engine.write_state()?;
+        quasi_static::write_state(&mut engine)?;
         Ok(engine)
     }
 
@@ -601,7 +609,7 @@ humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs
     }
 
     fn refresh_outputs(engine: &mut Engine) -> Result<(), SimError> {
-        engine.evaluate().map_err(elbow_error)
+        quasi_static::refresh(engine)
     }
 
     fn outputs(engine: &Engine) -> &Outputs {
@@ -609,30 +617,7 @@ humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs
     }
 
     fn advance_from(engine: &mut Engine, t: f64, h: f64) -> Result<(), SimError> {
-        let fail = |time: f64, e: ElbowError| SimError::StepFailed {
-            time,
-            reason: e.to_string(),
-        };
-        let step = engine.parameters.internal_step;
-        let n = (h / step - 1e-9).ceil().max(1.0);
-        // Hosts that count time differently (sums of the step, integer nanoseconds) pass an h
-        // off by an ulp or so: a whole number of internal steps is taken with the internal step
-        // itself, so that every host reads the same numbers.
-        let dt = if (n * step - h).abs() <= 1e-9 * h {
-            step
-        } else {
-            h / n
-        };
-        // The inputs may have changed since the last evaluation: the first step's target loads
-        // are those of the inputs now.
-        engine.evaluate().map_err(|e| fail(t, e))?;
-        for k in 0..n as u64 {
-            let time = t + k as f64 * dt;
-            engine.stepper.advance(dt).map_err(|e| fail(time, e))?;
-            engine.evaluate().map_err(|e| fail(time, e))?;
-        }
-        engine.state.time = t + h;
-        engine.write_state()
+        quasi_static::advance_from(engine, t, h)
     }
 
     fn state(engine: &Engine) -> &State {
@@ -640,83 +625,43 @@ humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs
     }
 
     fn set_state(engine: &mut Engine, state: &State) -> Result<(), SimError> {
-        let n = MuscleFatigue::N_VALUES;
-        let mut fatigue = engine.stepper.fatigue().to_vec();
-        if state.fatigue.len() != n * fatigue.len() {
-            return Err(SimError::BadState(format!(
-                "{} fatigue numbers for {} actuators ({n} each)",
-                state.fatigue.len(),
-                fatigue.len()
-            )));
-        }
-        for (k, m) in fatigue.iter_mut().enumerate() {
-            m.read_values(&state.fatigue[n * k..n * (k + 1)])
-                .map_err(|e| SimError::BadState(e.to_string()))?;
-        }
-        engine
-            .stepper
-            .set_fatigue(&fatigue)
-            .map_err(|e| SimError::BadState(e.to_string()))?;
-        engine.state = state.clone();
-        engine.evaluate().map_err(elbow_error)
+        quasi_static::set_state(engine, state)
     }
 
     fn state_shape(state: &State) -> Vec<usize> {
-        vec![state.fatigue.len()]
+        quasi_static::state_shape(state)
     }
 
     fn flat_len(shape: &[usize]) -> usize {
-        1 + shape.iter().sum::<usize>()
+        quasi_static::flat_len(shape)
     }
 
     fn flatten_state(state: &State) -> Vec<f64> {
-        let mut v = Vec::with_capacity(1 + state.fatigue.len());
-        v.push(state.time);
-        v.extend_from_slice(&state.fatigue);
-        v
+        quasi_static::flatten_state(state)
     }
 
     fn unflatten_state(shape: &[usize], flat: &[f64]) -> Result<State, SimError> {
-        let want = Self::flat_len(shape);
-        match flat {
-            [time, fatigue @ ..] if flat.len() == want && time.is_finite() => Ok(State {
-                time: *time,
-                fatigue: fatigue.to_vec(),
-            }),
-            _ => Err(SimError::BadState(format!(
-                "expected a finite time and {} fatigue numbers, got {} numbers",
-                want - 1,
-                flat.len()
-            ))),
-        }
+        quasi_static::unflatten_state(shape, flat)
     }
 
     fn output_shape(outputs: &Outputs) -> Vec<usize> {
-        vec![outputs.len()]
+        quasi_static::output_shape(outputs)
     }
 
     fn read_real(offset: usize, outputs: &Outputs) -> f64 {
-        outputs.get(offset).copied().unwrap_or(f64::NAN)
+        quasi_static::read_real(offset, outputs)
     }
 
     fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
-        match outputs.get_mut(offset) {
-            Some(slot) => {
-                *slot = value;
-                true
-            }
-            None => false,
-        }
+        quasi_static::write_real(offset, outputs, value)
     }
 
     fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
-        outputs.get(offset).is_some_and(|v| *v != 0.0)
+        quasi_static::read_boolean(offset, outputs)
     }
 
     fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
-        if let Some(slot) = outputs.get_mut(offset) {
-            *slot = f64::from(u8::from(value));
-        }
+        quasi_static::write_boolean(offset, outputs, value)
     }
 
     fn input_range(_parameters: &Parameters) -> InputRange {

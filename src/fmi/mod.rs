@@ -5,6 +5,7 @@
 //! * [`fmu_model`]: what a served model provides ([`FmuModel`]); [`neck`] (AviatorNeck, the
 //!   [`crate::sim::Simulator`]) and [`g_profile_source`] (GProfileSource, a +Gz profile);
 //! * [`osim_task`]: a user's OpenSim model and config (OsimTask, [`crate::osim_task`]);
+//! * [`quasi_static`]: what the two quasi-static FMUs (elbow, task) share: state, outputs, steps;
 //! * [`component`]: an instance of any model as the exported functions see it;
 //! * [`instance`]: one instance: values, simulator, outputs, saved states;
 //! * [`state_machine`]: the allowed calls per state;
@@ -30,6 +31,7 @@ pub mod logging;
 pub mod models;
 pub mod neck;
 pub mod osim_task;
+pub mod quasi_static;
 pub mod resources;
 pub mod state_machine;
 #[cfg(test)]

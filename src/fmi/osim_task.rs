@@ -14,6 +14,7 @@ use sha2::{Digest, Sha256};
 
 use super::description::{html_escape, variable_rows_html};
 use super::fmu_model::FmuModel;
+use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic};
 use super::resources::{ResourceError, find_model_file};
 use super::variables::{Kind, TableError, Unit, VariableTable, structured_identifier};
 use crate::fatigue::MuscleFatigue;
@@ -66,21 +67,15 @@ input_slots!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
 
 /// The outputs as one flat buffer: required and reserve of each controlled coordinate, then
 /// force, activation, MA, MR, MF of each muscle, then `task_failed` (1, 0).
-pub type Outputs = Vec<f64>;
+pub type Outputs = FlatOutputs;
 
 /// Numbers per controlled coordinate in [`Outputs`].
 const PER_COORDINATE: usize = 2;
 /// Numbers per muscle in [`Outputs`].
 const PER_MUSCLE: usize = 5;
 
-/// Time (s) and each muscle's [`MuscleFatigue::write_values`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct State {
-    /// The FMU's time (s).
-    pub time: f64,
-    /// [`MuscleFatigue::N_VALUES`] numbers per muscle.
-    pub fatigue: Vec<f64>,
-}
+/// Time (s) and each muscle's fatigue compartments.
+pub type State = FatigueState;
 
 /// The task read from resources: what every instance starts from.
 #[derive(Debug, Clone)]
@@ -158,11 +153,9 @@ pub struct Engine {
     outputs: Outputs,
 }
 
-fn task_error(e: TaskError) -> SimError {
-    SimError::Model(e.to_string())
-}
+impl QuasiStatic for Engine {
+    type Error = TaskError;
 
-impl Engine {
     /// Evaluates the instant at the inputs and writes the outputs.
     fn evaluate(&mut self) -> Result<(), TaskError> {
         let (nc, nl) = (self.n_controlled, self.n_loads);
@@ -185,14 +178,29 @@ impl Engine {
         Ok(())
     }
 
-    fn write_state(&mut self) -> Result<(), SimError> {
-        let n = MuscleFatigue::N_VALUES;
-        for (k, m) in self.task.fatigue().iter().enumerate() {
-            m.write_values(&mut self.state.fatigue[n * k..n * (k + 1)])
-                .map_err(|e| SimError::BadState(e.to_string()))?;
-        }
-        Ok(())
+    fn step_fatigue(&mut self, dt: f64) -> Result<(), TaskError> {
+        self.task.advance(dt)
     }
+
+    fn fatigue(&self) -> &[MuscleFatigue] {
+        self.task.fatigue()
+    }
+
+    fn set_fatigue(&mut self, fatigue: &[MuscleFatigue]) -> Result<(), TaskError> {
+        self.task.set_fatigue(fatigue)
+    }
+
+    fn internal_step(&self) -> f64 {
+        self.parameters.internal_step
+    }
+
+    fn state_mut(&mut self) -> &mut State {
+        &mut self.state
+    }
+}
+
+fn task_error(e: TaskError) -> SimError {
+    SimError::Model(e.to_string())
 }
 
 /// A user's task FMU.
@@ -469,7 +477,7 @@ time.</p>
             content: data.content.clone(),
         };
         engine.evaluate().map_err(task_error)?;
-        engine.write_state()?;
+        quasi_static::write_state(&mut engine)?;
         Ok(engine)
     }
 
@@ -487,7 +495,7 @@ time.</p>
     }
 
     fn refresh_outputs(engine: &mut Engine) -> Result<(), SimError> {
-        engine.evaluate().map_err(task_error)
+        quasi_static::refresh(engine)
     }
 
     fn outputs(engine: &Engine) -> &Outputs {
@@ -495,30 +503,7 @@ time.</p>
     }
 
     fn advance_from(engine: &mut Engine, t: f64, h: f64) -> Result<(), SimError> {
-        let fail = |time: f64, e: TaskError| SimError::StepFailed {
-            time,
-            reason: e.to_string(),
-        };
-        let step = engine.parameters.internal_step;
-        let n = (h / step - 1e-9).ceil().max(1.0);
-        // A whole number of internal steps is taken with the internal step itself, so that hosts
-        // that count time differently (sums of the step, integer nanoseconds) read the same
-        // numbers.
-        let dt = if (n * step - h).abs() <= 1e-9 * h {
-            step
-        } else {
-            h / n
-        };
-        // The inputs may have changed since the last evaluation: the first step's target loads
-        // are those of the inputs now.
-        engine.evaluate().map_err(|e| fail(t, e))?;
-        for k in 0..n as u64 {
-            let time = t + k as f64 * dt;
-            engine.task.advance(dt).map_err(|e| fail(time, e))?;
-            engine.evaluate().map_err(|e| fail(time, e))?;
-        }
-        engine.state.time = t + h;
-        engine.write_state()
+        quasi_static::advance_from(engine, t, h)
     }
 
     fn state(engine: &Engine) -> &State {
@@ -526,83 +511,43 @@ time.</p>
     }
 
     fn set_state(engine: &mut Engine, state: &State) -> Result<(), SimError> {
-        let n = MuscleFatigue::N_VALUES;
-        let mut fatigue = engine.task.fatigue().to_vec();
-        if state.fatigue.len() != n * fatigue.len() {
-            return Err(SimError::BadState(format!(
-                "{} fatigue numbers for {} muscles ({n} each)",
-                state.fatigue.len(),
-                fatigue.len()
-            )));
-        }
-        for (k, m) in fatigue.iter_mut().enumerate() {
-            m.read_values(&state.fatigue[n * k..n * (k + 1)])
-                .map_err(|e| SimError::BadState(e.to_string()))?;
-        }
-        engine
-            .task
-            .set_fatigue(&fatigue)
-            .map_err(|e| SimError::BadState(e.to_string()))?;
-        engine.state = state.clone();
-        engine.evaluate().map_err(task_error)
+        quasi_static::set_state(engine, state)
     }
 
     fn state_shape(state: &State) -> Vec<usize> {
-        vec![state.fatigue.len()]
+        quasi_static::state_shape(state)
     }
 
     fn flat_len(shape: &[usize]) -> usize {
-        1 + shape.iter().sum::<usize>()
+        quasi_static::flat_len(shape)
     }
 
     fn flatten_state(state: &State) -> Vec<f64> {
-        let mut v = Vec::with_capacity(1 + state.fatigue.len());
-        v.push(state.time);
-        v.extend_from_slice(&state.fatigue);
-        v
+        quasi_static::flatten_state(state)
     }
 
     fn unflatten_state(shape: &[usize], flat: &[f64]) -> Result<State, SimError> {
-        let want = Self::flat_len(shape);
-        match flat {
-            [time, fatigue @ ..] if flat.len() == want && time.is_finite() => Ok(State {
-                time: *time,
-                fatigue: fatigue.to_vec(),
-            }),
-            _ => Err(SimError::BadState(format!(
-                "expected a finite time and {} fatigue numbers, got {} numbers",
-                want - 1,
-                flat.len()
-            ))),
-        }
+        quasi_static::unflatten_state(shape, flat)
     }
 
     fn output_shape(outputs: &Outputs) -> Vec<usize> {
-        vec![outputs.len()]
+        quasi_static::output_shape(outputs)
     }
 
     fn read_real(offset: usize, outputs: &Outputs) -> f64 {
-        outputs.get(offset).copied().unwrap_or(f64::NAN)
+        quasi_static::read_real(offset, outputs)
     }
 
     fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
-        match outputs.get_mut(offset) {
-            Some(slot) => {
-                *slot = value;
-                true
-            }
-            None => false,
-        }
+        quasi_static::write_real(offset, outputs, value)
     }
 
     fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
-        outputs.get(offset).is_some_and(|v| *v != 0.0)
+        quasi_static::read_boolean(offset, outputs)
     }
 
     fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
-        if let Some(slot) = outputs.get_mut(offset) {
-            *slot = f64::from(u8::from(value));
-        }
+        quasi_static::write_boolean(offset, outputs, value)
     }
 
     fn input_range(_parameters: &Parameters) -> InputRange {
