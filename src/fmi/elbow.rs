@@ -14,7 +14,7 @@ use std::path::Path;
 
 use super::description::{html_escape, variable_rows_html};
 use super::fmu_model::FmuModel;
-use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic};
+use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic, quasi_static_fmu_methods};
 use super::resources::ResourceError;
 use super::variables::{Kind, TableError, Unit, VariableTable};
 use crate::elbow::{
@@ -25,7 +25,7 @@ use crate::fatigue::{MuscleFatigue, ThreeCcr};
 use crate::load_sharing::Criterion;
 use crate::model::elbow::ArmPosture;
 use crate::model::packaged::PackagedModel;
-use crate::sim::{InputRange, SimError};
+use crate::sim::SimError;
 
 /// Path-table node spacing (deg): lengths within 1.4e-7 m of the path model (docs/elbow.md).
 pub const TABLE_STEP_DEG: f64 = 0.25;
@@ -595,80 +595,5 @@ humerus's load on the forearm at the elbow joint, in the humerus's axes. Outputs
         Ok(engine)
     }
 
-    fn parameters(engine: &Engine) -> &Parameters {
-        &engine.parameters
-    }
-
-    fn inputs(engine: &Engine) -> &Inputs {
-        &engine.inputs
-    }
-
-    fn set_inputs(engine: &mut Engine, inputs: Inputs) -> Result<(), SimError> {
-        engine.inputs = inputs;
-        Ok(())
-    }
-
-    fn refresh_outputs(engine: &mut Engine) -> Result<(), SimError> {
-        quasi_static::refresh(engine)
-    }
-
-    fn outputs(engine: &Engine) -> &Outputs {
-        &engine.outputs
-    }
-
-    fn advance_from(engine: &mut Engine, t: f64, h: f64) -> Result<(), SimError> {
-        quasi_static::advance_from(engine, t, h)
-    }
-
-    fn state(engine: &Engine) -> &State {
-        &engine.state
-    }
-
-    fn set_state(engine: &mut Engine, state: &State) -> Result<(), SimError> {
-        quasi_static::set_state(engine, state)
-    }
-
-    fn state_shape(state: &State) -> Vec<usize> {
-        quasi_static::state_shape(state)
-    }
-
-    fn flat_len(shape: &[usize]) -> usize {
-        quasi_static::flat_len(shape)
-    }
-
-    fn flatten_state(state: &State) -> Vec<f64> {
-        quasi_static::flatten_state(state)
-    }
-
-    fn unflatten_state(shape: &[usize], flat: &[f64]) -> Result<State, SimError> {
-        quasi_static::unflatten_state(shape, flat)
-    }
-
-    fn output_shape(outputs: &Outputs) -> Vec<usize> {
-        quasi_static::output_shape(outputs)
-    }
-
-    fn read_real(offset: usize, outputs: &Outputs) -> f64 {
-        quasi_static::read_real(offset, outputs)
-    }
-
-    fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
-        quasi_static::write_real(offset, outputs, value)
-    }
-
-    fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
-        quasi_static::read_boolean(offset, outputs)
-    }
-
-    fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
-        quasi_static::write_boolean(offset, outputs, value)
-    }
-
-    fn input_range(_parameters: &Parameters) -> InputRange {
-        InputRange::Refuse
-    }
-
-    fn time_slack(parameters: &Parameters) -> f64 {
-        0.5 * parameters.internal_step
-    }
+    quasi_static_fmu_methods!();
 }

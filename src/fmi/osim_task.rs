@@ -14,13 +14,13 @@ use sha2::{Digest, Sha256};
 
 use super::description::{html_escape, variable_rows_html};
 use super::fmu_model::FmuModel;
-use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic};
+use super::quasi_static::{self, FatigueState, FlatOutputs, QuasiStatic, quasi_static_fmu_methods};
 use super::resources::{ResourceError, find_model_file};
 use super::variables::{Kind, TableError, Unit, VariableTable, structured_identifier};
 use crate::fatigue::MuscleFatigue;
 use crate::load_sharing::Criterion;
 use crate::osim_task::{MAX_CONTROLLED, MAX_LOADS, TaskEngine, TaskError, TaskSpec};
-use crate::sim::{InputRange, SimError};
+use crate::sim::SimError;
 
 /// The config's name in `resources/`.
 pub const CONFIG_FILE: &str = "task.toml";
@@ -481,80 +481,5 @@ time.</p>
         Ok(engine)
     }
 
-    fn parameters(engine: &Engine) -> &Parameters {
-        &engine.parameters
-    }
-
-    fn inputs(engine: &Engine) -> &Inputs {
-        &engine.inputs
-    }
-
-    fn set_inputs(engine: &mut Engine, inputs: Inputs) -> Result<(), SimError> {
-        engine.inputs = inputs;
-        Ok(())
-    }
-
-    fn refresh_outputs(engine: &mut Engine) -> Result<(), SimError> {
-        quasi_static::refresh(engine)
-    }
-
-    fn outputs(engine: &Engine) -> &Outputs {
-        &engine.outputs
-    }
-
-    fn advance_from(engine: &mut Engine, t: f64, h: f64) -> Result<(), SimError> {
-        quasi_static::advance_from(engine, t, h)
-    }
-
-    fn state(engine: &Engine) -> &State {
-        &engine.state
-    }
-
-    fn set_state(engine: &mut Engine, state: &State) -> Result<(), SimError> {
-        quasi_static::set_state(engine, state)
-    }
-
-    fn state_shape(state: &State) -> Vec<usize> {
-        quasi_static::state_shape(state)
-    }
-
-    fn flat_len(shape: &[usize]) -> usize {
-        quasi_static::flat_len(shape)
-    }
-
-    fn flatten_state(state: &State) -> Vec<f64> {
-        quasi_static::flatten_state(state)
-    }
-
-    fn unflatten_state(shape: &[usize], flat: &[f64]) -> Result<State, SimError> {
-        quasi_static::unflatten_state(shape, flat)
-    }
-
-    fn output_shape(outputs: &Outputs) -> Vec<usize> {
-        quasi_static::output_shape(outputs)
-    }
-
-    fn read_real(offset: usize, outputs: &Outputs) -> f64 {
-        quasi_static::read_real(offset, outputs)
-    }
-
-    fn write_real(offset: usize, outputs: &mut Outputs, value: f64) -> bool {
-        quasi_static::write_real(offset, outputs, value)
-    }
-
-    fn read_boolean(offset: usize, outputs: &Outputs) -> bool {
-        quasi_static::read_boolean(offset, outputs)
-    }
-
-    fn write_boolean(offset: usize, outputs: &mut Outputs, value: bool) {
-        quasi_static::write_boolean(offset, outputs, value)
-    }
-
-    fn input_range(_parameters: &Parameters) -> InputRange {
-        InputRange::Refuse
-    }
-
-    fn time_slack(parameters: &Parameters) -> f64 {
-        0.5 * parameters.internal_step
-    }
+    quasi_static_fmu_methods!();
 }

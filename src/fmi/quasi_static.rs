@@ -178,3 +178,102 @@ pub fn write_boolean(offset: usize, outputs: &mut FlatOutputs, value: bool) {
         *slot = f64::from(u8::from(value));
     }
 }
+
+/// The `FmuModel` methods of a quasi-static model (the accessors, and each function of this
+/// module of its name); written inside `impl FmuModel for M` whose `Engine` implements
+/// [`QuasiStatic`] and has the fields `parameters` (with `internal_step`, s), `inputs`, `state`
+/// and `outputs`, and whose `State` and `Outputs` are [`FatigueState`] and [`FlatOutputs`].
+macro_rules! quasi_static_fmu_methods {
+    () => {
+        fn parameters(engine: &Self::Engine) -> &Self::Parameters {
+            &engine.parameters
+        }
+
+        fn inputs(engine: &Self::Engine) -> &Self::Inputs {
+            &engine.inputs
+        }
+
+        fn set_inputs(
+            engine: &mut Self::Engine,
+            inputs: Self::Inputs,
+        ) -> Result<(), $crate::sim::SimError> {
+            engine.inputs = inputs;
+            Ok(())
+        }
+
+        fn input_range(_parameters: &Self::Parameters) -> $crate::sim::InputRange {
+            $crate::sim::InputRange::Refuse
+        }
+
+        fn time_slack(parameters: &Self::Parameters) -> f64 {
+            0.5 * parameters.internal_step
+        }
+
+        fn refresh_outputs(engine: &mut Self::Engine) -> Result<(), $crate::sim::SimError> {
+            $crate::fmi::quasi_static::refresh(engine)
+        }
+
+        fn outputs(engine: &Self::Engine) -> &Self::Outputs {
+            &engine.outputs
+        }
+
+        fn advance_from(
+            engine: &mut Self::Engine,
+            t: f64,
+            h: f64,
+        ) -> Result<(), $crate::sim::SimError> {
+            $crate::fmi::quasi_static::advance_from(engine, t, h)
+        }
+
+        fn state(engine: &Self::Engine) -> &Self::State {
+            &engine.state
+        }
+
+        fn set_state(
+            engine: &mut Self::Engine,
+            state: &Self::State,
+        ) -> Result<(), $crate::sim::SimError> {
+            $crate::fmi::quasi_static::set_state(engine, state)
+        }
+
+        fn state_shape(state: &Self::State) -> Vec<usize> {
+            $crate::fmi::quasi_static::state_shape(state)
+        }
+
+        fn flat_len(shape: &[usize]) -> usize {
+            $crate::fmi::quasi_static::flat_len(shape)
+        }
+
+        fn flatten_state(state: &Self::State) -> Vec<f64> {
+            $crate::fmi::quasi_static::flatten_state(state)
+        }
+
+        fn unflatten_state(
+            shape: &[usize],
+            flat: &[f64],
+        ) -> Result<Self::State, $crate::sim::SimError> {
+            $crate::fmi::quasi_static::unflatten_state(shape, flat)
+        }
+
+        fn output_shape(outputs: &Self::Outputs) -> Vec<usize> {
+            $crate::fmi::quasi_static::output_shape(outputs)
+        }
+
+        fn read_real(offset: usize, outputs: &Self::Outputs) -> f64 {
+            $crate::fmi::quasi_static::read_real(offset, outputs)
+        }
+
+        fn write_real(offset: usize, outputs: &mut Self::Outputs, value: f64) -> bool {
+            $crate::fmi::quasi_static::write_real(offset, outputs, value)
+        }
+
+        fn read_boolean(offset: usize, outputs: &Self::Outputs) -> bool {
+            $crate::fmi::quasi_static::read_boolean(offset, outputs)
+        }
+
+        fn write_boolean(offset: usize, outputs: &mut Self::Outputs, value: bool) {
+            $crate::fmi::quasi_static::write_boolean(offset, outputs, value)
+        }
+    };
+}
+pub(crate) use quasi_static_fmu_methods;
