@@ -218,15 +218,6 @@ fn elbow_error(e: ElbowError) -> SimError {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ElbowFatigue;
 
-fn output(unit: Unit, min: Option<f64>, max: Option<f64>, slot: usize) -> Kind<ElbowFatigue> {
-    Kind::RealOutput {
-        unit,
-        min,
-        max,
-        source: slot,
-    }
-}
-
 fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
     let s = |t: &str| t.to_string();
     let mut rows = vec![
@@ -367,7 +358,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "Elbow flexion moment the muscles must supply: forearm, hand and hand load at \
                rest [N.m]",
             ),
-            output(Unit::NewtonMetre, None, None, 0),
+            Kind::real_output(Unit::NewtonMetre, None, None, 0),
         ),
         (
             s("elbow.moment_available"),
@@ -375,7 +366,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "Available maximum elbow flexion moment: flexors at their fatigued F_max, \
                extensors passive (eqs. 9, 21) [N.m]",
             ),
-            output(Unit::NewtonMetre, None, None, 1),
+            Kind::real_output(Unit::NewtonMetre, None, None, 1),
         ),
         (
             s("elbow.moment_reserve"),
@@ -383,7 +374,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "Part of the required moment the muscles cannot supply (0 unless task_failed) \
                [N.m]",
             ),
-            output(Unit::NewtonMetre, None, None, 2),
+            Kind::real_output(Unit::NewtonMetre, None, None, 2),
         ),
     ];
     for (k, name) in names.iter().enumerate() {
@@ -394,14 +385,14 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                 "Force of {name} from load sharing (14M: groups A + B; 2M: its group's, \
                  shared by F0) [N]"
             ),
-            output(Unit::Newton, Some(0.0), None, at),
+            Kind::real_output(Unit::Newton, Some(0.0), None, at),
         ));
         rows.push((
             format!("{name}.activation"),
             format!(
                 "Activation of {name}, relative to the fresh muscle (eq. 8) (2M: its group's) [1]"
             ),
-            output(Unit::One, None, None, at + 1),
+            Kind::real_output(Unit::One, None, None, at + 1),
         ));
         for (j, (c, what)) in [("MA", "active"), ("MR", "resting"), ("MF", "fatigued")]
             .iter()
@@ -413,7 +404,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                     "3CCr {what} fraction {c} of {name} (14M: phi*A + (1 - phi)*B; 2M: its \
                      group's) [1]"
                 ),
-                output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
+                Kind::real_output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
             ));
         }
     }
@@ -428,7 +419,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                  up, z horizontal), balancing the forearm's and hand's weight, the hand load \
                  and the muscle forces along the model's paths [N]"
             ),
-            output(Unit::Newton, None, None, at + j),
+            Kind::real_output(Unit::Newton, None, None, at + j),
         ));
     }
     for (j, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -440,7 +431,7 @@ fn rows(names: &[String]) -> Vec<(String, String, Kind<ElbowFatigue>)> {
                  muscle forces along the model's paths leave unbalanced (the reserve, and the \
                  calibrated moment arms' difference from the paths') [N.m]"
             ),
-            output(Unit::NewtonMetre, None, None, at + 3 + j),
+            Kind::real_output(Unit::NewtonMetre, None, None, at + 3 + j),
         ));
     }
     rows.push((

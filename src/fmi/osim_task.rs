@@ -207,15 +207,6 @@ fn task_error(e: TaskError) -> SimError {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct OsimTask;
 
-fn output(unit: Unit, min: Option<f64>, max: Option<f64>, slot: usize) -> Kind<OsimTask> {
-    Kind::RealOutput {
-        unit,
-        min,
-        max,
-        source: slot,
-    }
-}
-
 fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
     let s = |t: &str| t.to_string();
     let config = crate::osim_task::criterion_name(spec.criterion);
@@ -309,7 +300,7 @@ fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
                  weight at rest [{u}]",
                 c.name
             ),
-            output(unit, None, None, PER_COORDINATE * j),
+            Kind::real_output(unit, None, None, PER_COORDINATE * j),
         ));
         rows.push((
             format!("{name}.moment_reserve"),
@@ -318,7 +309,7 @@ fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
                  unless task_failed) [{u}]",
                 c.name
             ),
-            output(unit, None, None, PER_COORDINATE * j + 1),
+            Kind::real_output(unit, None, None, PER_COORDINATE * j + 1),
         ));
     }
     let base = PER_COORDINATE * nc;
@@ -328,7 +319,7 @@ fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
         rows.push((
             format!("{name}.force"),
             format!("Force of {} from load sharing [N]", m.name),
-            output(Unit::Newton, Some(0.0), None, at),
+            Kind::real_output(Unit::Newton, Some(0.0), None, at),
         ));
         rows.push((
             format!("{name}.activation"),
@@ -336,7 +327,7 @@ fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
                 "Activation of {}, relative to the fresh muscle (Michaud et al. 2023 eq. 8) [1]",
                 m.name
             ),
-            output(Unit::One, None, None, at + 1),
+            Kind::real_output(Unit::One, None, None, at + 1),
         ));
         for (j, (c, what)) in [("MA", "active"), ("MR", "resting"), ("MF", "fatigued")]
             .iter()
@@ -345,7 +336,7 @@ fn rows(spec: &TaskSpec) -> Vec<(String, String, Kind<OsimTask>)> {
             rows.push((
                 format!("{name}.{c}"),
                 format!("Fatigue model's {what} fraction {c} of {} [1]", m.name),
-                output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
+                Kind::real_output(Unit::One, Some(0.0), Some(1.0), at + 2 + j),
             ));
         }
     }

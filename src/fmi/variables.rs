@@ -91,6 +91,21 @@ impl<M: FmuModel> Kind<M> {
             set,
         }
     }
+
+    /// A Real output with its unit, physical bounds if any, and where its value lives.
+    pub fn real_output(
+        unit: Unit,
+        min: Option<f64>,
+        max: Option<f64>,
+        source: M::RealSource,
+    ) -> Self {
+        Kind::RealOutput {
+            unit,
+            min,
+            max,
+            source,
+        }
+    }
 }
 
 /// FMI base type of a variable.
