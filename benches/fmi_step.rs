@@ -1,20 +1,59 @@
-//! Cost of one `fmi2DoStep` of 10 ms in the default configuration, through the `fmi` crate's
-//! importer on the packaged FMU (`cargo run --release -p fmu-build` first), alone and with what
-//! a host does around it (set the three load-factor inputs, get every Real output).
+//! What the FMI layer adds to a step (issue 12 item 2): one `fmi2DoStep` of 10 ms through the
+//! `fmi` crate's importer on the packaged FMU, against `Simulator::advance(10 ms)` — the same 10
+//! internal steps — run in the same process from the same state, and `fmi2GetReal` of every Real
+//! output against a plain copy of the core's output buffer.
 //!
-//! `cargo bench --bench fmi_step`
+//! Three engines advance in lockstep at a constant load factor: FMU instance A (doStep only),
+//! FMU instance B (what a host does: set the three load-factor inputs, doStep, get every Real
+//! output) and the core simulator. Each block times K communication steps of each, in turn, so
+//! that the machine's drift hits all three alike; the bench reports the median over blocks of
+//! each and of the per-block ratio. After every block the muscle forces, activations and
+//! fatigue of both instances are checked against the core's, bit for bit: the three did the same
+//! work.
+//!
+//! `cargo bench --bench fmi_step [-- --blocks 40 --block 20 --g 7.5 --posture look-ahead]`
+//! (package the FMU first: `cargo run --release -p fmu-build`).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use std::path::PathBuf;
+use std::time::Instant;
+
+use aviator_neck::model::osim::read_osim_file;
+use aviator_neck::model::packaged::PackagedModel;
+use aviator_neck::model::pilot::PosturePreset;
+use aviator_neck::sim::{Inputs, Parameters, Simulator};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::traits::{FmiImport, FmiInstance};
 
+/// Communication step (s).
 const H: f64 = 0.01;
 
+fn arg<T: std::str::FromStr>(name: &str, default: T) -> T {
+    let args: Vec<String> = std::env::args().collect();
+    match args.iter().position(|a| a == name) {
+        None => default,
+        Some(i) => match args.get(i + 1).map(|v| v.parse()) {
+            Some(Ok(v)) => v,
+            _ => panic!("{name}: expected a value after it"),
+        },
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
 fn fmu() -> Fmi2Import {
-    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let path = std::env::var_os("AVIATOR_NECK_FMU")
-        .map(std::path::PathBuf::from)
+        .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target/fmu/AviatorNeck.fmu"));
     fmi::import::from_path(&path).unwrap_or_else(|e| {
         panic!(
@@ -24,52 +63,195 @@ fn fmu() -> Fmi2Import {
     })
 }
 
-fn bench(c: &mut Criterion) {
+/// The value references of the named variables; panics naming one the FMU lacks.
+fn references(import: &Fmi2Import, names: &[String]) -> Vec<u32> {
+    let md = import.model_description();
+    names
+        .iter()
+        .map(|n| {
+            md.model_variable_by_name(n)
+                .unwrap_or_else(|e| panic!("the FMU has no variable {n}: {e}"))
+                .value_reference
+        })
+        .collect()
+}
+
+fn main() {
+    let blocks: usize = arg("--blocks", 40);
+    let per_block: usize = arg("--block", 20);
+    let g: f64 = arg("--g", 7.5);
+    let posture: String = arg("--posture", "look-ahead".to_string());
+    let (preset, posture_code) = match posture.as_str() {
+        "look-ahead" => (PosturePreset::LookAhead, 0),
+        "check-6" => (PosturePreset::Check6, 1),
+        other => panic!("--posture {other}: expected look-ahead or check-6"),
+    };
+    assert!(
+        blocks > 0 && per_block > 0,
+        "--blocks and --block must be positive"
+    );
+
     let import = fmu();
     let md = import.model_description();
-    let vr = |n: &str| md.model_variable_by_name(n).unwrap().value_reference;
-    let inputs = [
-        vr("load_factor.x"),
-        vr("load_factor.y"),
-        vr("load_factor.z"),
-    ];
     let outputs: Vec<u32> = md
         .model_variables
         .variables
         .iter()
-        .filter(|v| v.causality == fmi::fmi2::schema::Causality::Output)
-        .filter(|v| matches!(v.elem, fmi::fmi2::schema::ScalarVariableElement::Real(_)))
+        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| matches!(v.elem, ScalarVariableElement::Real(_)))
         .map(|v| v.value_reference)
         .collect();
+    let inputs = references(
+        &import,
+        &["load_factor.x", "load_factor.y", "load_factor.z"].map(String::from),
+    );
+    let input_values = [0.0, 0.0, -g];
+    let posture_vr = references(&import, &["posture_preset".to_string()])[0];
 
-    let mut inst = import.instantiate_cs("bench", false, false).unwrap();
-    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-    FmiInstance::exit_initialization_mode(&mut inst).unwrap();
-    let mut t = 0.0;
-    c.bench_function("fmi2DoStep 10 ms, default configuration", |b| {
-        b.iter(|| {
-            inst.do_step(t, H, true).unwrap();
-            t += H;
-        })
-    });
+    let neck = read_osim_file(&PackagedModel::HyoidNeck.osim()).expect("HYOID model");
+    let params = Parameters {
+        posture: preset,
+        ..Parameters::default()
+    };
+    let mut core = Simulator::new(neck, params, 0.0).expect("simulator");
+    let mut core_inputs = Inputs::default();
+    core_inputs.load_factor.z = -g;
+    core.set_inputs(core_inputs).expect("inputs");
+    let muscles: Vec<String> = core
+        .model()
+        .muscles
+        .iter()
+        .map(|m| m.name.clone())
+        .collect();
+    let watched: Vec<String> = ["force", "activation", "fatigued"]
+        .iter()
+        .flat_map(|q| muscles.iter().map(move |m| format!("muscle.{m}.{q}")))
+        .collect();
+    let watched_vr = references(&import, &watched);
 
-    let mut inst = import.instantiate_cs("bench-host", false, false).unwrap();
-    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-    FmiInstance::exit_initialization_mode(&mut inst).unwrap();
+    let start = |name: &str| -> InstanceCS {
+        let mut inst = import
+            .instantiate_cs(name, false, false)
+            .expect("instantiate");
+        inst.set_integer(&[posture_vr], &[posture_code])
+            .expect("posture_preset");
+        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).expect("init");
+        FmiInstance::exit_initialization_mode(&mut inst).expect("init");
+        inst.set_real(&inputs, &input_values).expect("inputs");
+        inst
+    };
+    let mut plain = start("doStep");
+    let mut host = start("host");
     let mut y = vec![0.0; outputs.len()];
+    let mut watched_y = vec![0.0; watched_vr.len()];
     let mut t = 0.0;
-    c.bench_function(
-        "set 3 inputs + fmi2DoStep 10 ms + get all Real outputs",
-        |b| {
-            b.iter(|| {
-                inst.set_real(&inputs, &[0.0, 0.0, -1.0]).unwrap();
-                inst.do_step(t, H, true).unwrap();
-                inst.get_real(&outputs, &mut y).unwrap();
-                t += H;
-            })
-        },
+    // Settle 0.1 s, untimed.
+    for _ in 0..10 {
+        plain.do_step(t, H, true).expect("doStep");
+        host.do_step(t, H, true).expect("doStep");
+        core.advance(H).expect("advance");
+        t += H;
+    }
+
+    let (mut fmu_s, mut host_s, mut core_s, mut ratio) = (vec![], vec![], vec![], vec![]);
+    let (mut get_s, mut copy_s) = (vec![], vec![]);
+    let mut copy = vec![0.0; core.outputs().values().len()];
+    for _ in 0..blocks {
+        let t0 = t;
+        let clock = Instant::now();
+        for k in 0..per_block {
+            plain.do_step(t0 + k as f64 * H, H, true).expect("doStep");
+        }
+        let a = clock.elapsed().as_secs_f64();
+        let clock = Instant::now();
+        for k in 0..per_block {
+            host.set_real(&inputs, &input_values).expect("set");
+            host.do_step(t0 + k as f64 * H, H, true).expect("doStep");
+            host.get_real(&outputs, &mut y).expect("get");
+        }
+        let b = clock.elapsed().as_secs_f64();
+        let clock = Instant::now();
+        for _ in 0..per_block {
+            core.advance(H).expect("advance");
+        }
+        let c = clock.elapsed().as_secs_f64();
+        t = t0 + per_block as f64 * H;
+        let clock = Instant::now();
+        for _ in 0..per_block {
+            plain.get_real(&outputs, &mut y).expect("get");
+        }
+        let get = clock.elapsed().as_secs_f64();
+        let clock = Instant::now();
+        for _ in 0..per_block {
+            copy.copy_from_slice(core.outputs().values());
+            std::hint::black_box(&copy);
+        }
+        let cp = clock.elapsed().as_secs_f64();
+        let per = |s: f64| s / per_block as f64;
+        fmu_s.push(per(a));
+        host_s.push(per(b));
+        core_s.push(per(c));
+        ratio.push(a / c);
+        get_s.push(per(get));
+        copy_s.push(per(cp));
+
+        let out = core.outputs();
+        let expected: Vec<f64> = [
+            out.muscle_force(),
+            out.muscle_activation(),
+            out.muscle_fatigued(),
+        ]
+        .concat();
+        for (inst, label) in [(&mut plain, "doStep"), (&mut host, "host")] {
+            inst.get_real(&watched_vr, &mut watched_y).expect("get");
+            if let Some(i) =
+                (0..expected.len()).find(|&i| watched_y[i].to_bits() != expected[i].to_bits())
+            {
+                panic!(
+                    "at t = {t} s instance {label}'s {} = {} differs from the core's {}",
+                    watched[i], watched_y[i], expected[i]
+                );
+            }
+        }
+    }
+
+    let us = |v: &[f64]| median(v.to_vec()) * 1e6;
+    println!(
+        "{posture}, {g} G, {blocks} blocks of {per_block} communication steps of {} ms \
+         (median over blocks):",
+        H * 1e3
+    );
+    println!(
+        "  fmi2DoStep (importer, FMU)               {:>9.2} µs per call",
+        us(&fmu_s)
+    );
+    println!(
+        "  Simulator::advance (core, same steps)    {:>9.2} µs per call ({:.2} µs per internal \
+         step, {:.1}× real time)",
+        us(&core_s),
+        us(&core_s) / 10.0,
+        H / (us(&core_s) * 1e-6)
+    );
+    println!(
+        "  doStep / advance, per block              {:>9.4}   (goal ≤ 1.05)",
+        median(ratio)
+    );
+    println!(
+        "  set 3 inputs + doStep + get {} Reals    {:>9.2} µs per call",
+        outputs.len(),
+        us(&host_s)
+    );
+    println!(
+        "  fmi2GetReal of {} outputs              {:>9.3} µs; copy of the core's {} values: \
+         {:.3} µs",
+        outputs.len(),
+        us(&get_s),
+        copy.len(),
+        us(&copy_s)
+    );
+    println!(
+        "  both instances' muscle forces, activations and fatigue equal the core's bit for bit \
+         after every block ({} values each)",
+        watched_vr.len()
     );
 }
-
-criterion_group!(benches, bench);
-criterion_main!(benches);

@@ -409,6 +409,10 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Failure> {
         self.prepare_get()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Some(source) = self.table.real_output(*vr) {
+                *o = M::read_real(source, &self.outputs);
+                continue;
+            }
             *o = match self.variable(*vr, BaseType::Real)?.kind {
                 Kind::RealParameter { get, .. } => get(&self.values.parameters),
                 Kind::RealInput { get, .. } => get(&self.values.inputs),
@@ -753,6 +757,44 @@ mod tests {
         i.do_step(1.5, 0.5).unwrap();
         assert_eq!(i.time(), 2.0);
         assert_eq!(i.simulator.as_ref().unwrap().inputs().load_factor.z, -7.0);
+    }
+
+    #[test]
+    fn get_real_of_every_real_variable_reads_its_row() {
+        let mut i = initialised("get-every-real", None);
+        i.do_step(0.0, 0.05).unwrap();
+        // Every Real variable, outputs mixed with parameters and inputs, in reverse order.
+        let rows: Vec<(u32, f64)> = i
+            .table()
+            .variables()
+            .iter()
+            .rev()
+            .filter_map(|v| {
+                let expected = match v.kind {
+                    Kind::RealParameter { get, .. } => get(&i.values.parameters),
+                    Kind::RealInput { get, .. } => get(&i.values.inputs),
+                    Kind::RealOutput { source, .. } => i.outputs.values()[source],
+                    _ => return None,
+                };
+                Some((v.value_reference, expected))
+            })
+            .collect();
+        let vrs: Vec<u32> = rows.iter().map(|r| r.0).collect();
+        let mut got = vec![f64::NAN; vrs.len()];
+        i.get_real(&vrs, &mut got).unwrap();
+        assert!(rows.iter().any(|r| r.1 != 0.0));
+        for ((vr, expected), got) in rows.iter().zip(&got) {
+            assert_eq!(got.to_bits(), expected.to_bits(), "value reference {vr}");
+        }
+        // A Boolean's or a missing value reference is still refused by name.
+        let held = vr(&i, "posture_held");
+        let m = error_text(i.get_real(&[vrs[0], held], &mut [0.0; 2]));
+        assert!(
+            m.contains("posture_held") && m.contains("not a Real"),
+            "{m}"
+        );
+        let m = error_text(i.get_real(&[99_999], &mut [0.0]));
+        assert!(m.contains("99999"), "{m}");
     }
 
     #[test]

@@ -274,6 +274,9 @@ pub enum TableError {
 #[derive(Debug, Clone)]
 pub struct VariableTable<M: FmuModel = AviatorNeck> {
     variables: Vec<Variable<M>>,
+    /// Each value reference's Real output slot (`None`: not a Real output), so that
+    /// `fmi2GetReal` of outputs reads a short dense array instead of the wide rows.
+    real_outputs: Vec<Option<M::RealSource>>,
     /// Digest of data the rows do not show (a user's model and config), part of the GUID;
     /// empty for the project's own models.
     content: String,
@@ -403,7 +406,7 @@ impl<M: FmuModel> VariableTable<M> {
                 return Err(TableError::DuplicateName(name.clone()));
             }
         }
-        let variables = rows
+        let variables: Vec<Variable<M>> = rows
             .into_iter()
             .enumerate()
             .map(|(vr, (name, description, kind))| Variable {
@@ -413,8 +416,16 @@ impl<M: FmuModel> VariableTable<M> {
                 kind,
             })
             .collect();
+        let real_outputs = variables
+            .iter()
+            .map(|v| match v.kind {
+                Kind::RealOutput { source, .. } => Some(source),
+                _ => None,
+            })
+            .collect();
         Ok(VariableTable {
             variables,
+            real_outputs,
             content: String::new(),
         })
     }
@@ -434,6 +445,12 @@ impl<M: FmuModel> VariableTable<M> {
     /// The variable with value reference `vr`.
     pub fn get(&self, vr: u32) -> Option<&Variable<M>> {
         self.variables.get(vr as usize)
+    }
+
+    /// The slot of the Real output with value reference `vr`; `None` when `vr` is not one.
+    #[inline]
+    pub fn real_output(&self, vr: u32) -> Option<M::RealSource> {
+        self.real_outputs.get(vr as usize).copied().flatten()
     }
 
     /// The variable named `name`.
