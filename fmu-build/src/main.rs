@@ -276,31 +276,8 @@ fn run_neck(root: &Path, args: &Args) -> Result<(), BuildError> {
         resources::read_model_file(&osim).map_err(|e| BuildError::Describe(e.to_string()))?;
     let description =
         Description::<AviatorNeck>::of(&model).map_err(|e| BuildError::Describe(e.to_string()))?;
-    let name_of = |p: &Path| {
-        p.file_name()
-            .expect("a file")
-            .to_string_lossy()
-            .into_owned()
-    };
-    let mut files = vec![
-        (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
-        (
-            format!("resources/{}", name_of(&license)),
-            read(&license)?,
-            0o644,
-        ),
-    ];
-    // The model's provenance and required citation: the packaged model's always, a user's
-    // model's when its folder has one.
-    let source = source_file(&osim);
-    if source.is_file() {
-        files.push((format!("resources/{SOURCE}"), read(&source)?, 0o644));
-    } else if args.osim.is_none() {
-        return Err(BuildError::Data(format!(
-            "{} does not exist",
-            source.display()
-        )));
-    }
+    // The packaged model's provenance must travel with it; a user's model's does when present.
+    let files = model_resources(&osim, &license, args.osim.is_none())?;
     package(root, args, description, files)?;
     if !args.write_model_description {
         println!("fmu-build: neck model {}", model.name);
@@ -374,26 +351,8 @@ fn run_task(root: &Path, args: &Args, config: &Path) -> Result<(), BuildError> {
     let data = TaskData::read(&osim, config).map_err(|e| BuildError::Describe(e.to_string()))?;
     let description =
         Description::<OsimTask>::of(&data).map_err(|e| BuildError::Describe(e.to_string()))?;
-    let name_of = |p: &Path| {
-        p.file_name()
-            .expect("a file")
-            .to_string_lossy()
-            .into_owned()
-    };
-    let mut files = vec![
-        (format!("resources/{}", name_of(&osim)), read(&osim)?, 0o644),
-        (
-            format!("resources/{}", name_of(&license)),
-            read(&license)?,
-            0o644,
-        ),
-        (format!("resources/{CONFIG_FILE}"), read(config)?, 0o644),
-    ];
-    // The model's provenance and required citation travel with it when its folder has them.
-    let source = source_file(&osim);
-    if source.is_file() {
-        files.push((format!("resources/{SOURCE}"), read(&source)?, 0o644));
-    }
+    let mut files = model_resources(&osim, &license, false)?;
+    files.push((format!("resources/{CONFIG_FILE}"), read(config)?, 0o644));
     package(root, args, description, files)?;
     if !args.write_model_description {
         let s = data.spec();
@@ -457,6 +416,31 @@ fn run_elbow(root: &Path, args: &Args) -> Result<(), BuildError> {
 const SOURCE: &str = "SOURCE.md";
 
 /// `SOURCE.md` beside the model file `osim`.
+/// The `resources/` entries (path in the archive, bytes, mode) of a model: the .osim file, its
+/// licence and, beside the model, its provenance and required citation (`SOURCE.md`), which
+/// `source_required` makes an error to lack.
+fn model_resources(
+    osim: &Path,
+    license: &Path,
+    source_required: bool,
+) -> Result<Vec<(String, Vec<u8>, u32)>, BuildError> {
+    let entry = |p: &Path| -> Result<(String, Vec<u8>, u32), BuildError> {
+        let name = p.file_name().expect("a file").to_string_lossy();
+        Ok((format!("resources/{name}"), read(p)?, 0o644))
+    };
+    let mut files = vec![entry(osim)?, entry(license)?];
+    let source = source_file(osim);
+    if source.is_file() {
+        files.push(entry(&source)?);
+    } else if source_required {
+        return Err(BuildError::Data(format!(
+            "{} does not exist",
+            source.display()
+        )));
+    }
+    Ok(files)
+}
+
 fn source_file(osim: &Path) -> PathBuf {
     osim.parent().unwrap_or(Path::new(".")).join(SOURCE)
 }
