@@ -1,21 +1,25 @@
 //! The main study: the 300 s idealized aerial-combat-manoeuvring G profile in the look-ahead and
 //! check-6 postures, run through the packaged FMU with the `fmi` crate's FMI 2.0 importer, as a
 //! host program would. Writes, per posture, every Real input and output and `posture_held` as CSV
-//! (row by row, so a run that stops early keeps what it wrote) and PNG figures of the cervical
+//! and, with `--format parquet` or `both`, as a zstd-compressed Parquet table (row by row, so a
+//! run that stops early keeps what it wrote) and PNG figures of the cervical
 //! loads (joint compression, the net intersegmental moment Zhou et al. plot, the joint reaction
 //! moment), the unmet torque, the posture, and the most active muscles' activation and fatigue.
 //!
 //! The two postures run at the same time, each in its own thread with its own FMU instance
-//! (`--jobs 1` runs them one after the other). `--output-interval` thins the CSV rows and
+//! (`--jobs 1` runs them one after the other). `--output-interval` thins the table's rows and
 //! `--variables` picks its columns by name patterns; the figures always use every communication
 //! point.
 //!
 //! `cargo run --release --example acm_study -- [--fmu target/fmu/AviatorNeck.fmu] [--out out/acm]
 //! [--duration 300] [--step 0.01] [--output-interval 0.01] [--variables 'level.*,muscle.*.fatigued']
-//! [--postures look-ahead,check-6] [--jobs 2]` (scripts/study.sh builds the FMU and runs this).
+//! [--postures look-ahead,check-6] [--jobs 2] [--format csv|parquet|both]` (scripts/study.sh builds
+//! the FMU and runs this).
 
 use std::path::{Path, PathBuf};
 
+#[path = "common/parquet_log.rs"]
+mod parquet_log;
 #[path = "common/study_series.rs"]
 mod study_series;
 
@@ -27,6 +31,7 @@ use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::traits::{FmiImport, FmiInstance};
 use indicatif::MultiProgress;
+use parquet_log::ParquetLog;
 use study_series::{Columns, Series, progress_bar};
 use wildmatch::WildMatch;
 
@@ -40,7 +45,7 @@ struct Args {
     /// The packaged FMU.
     #[arg(long, default_value = "target/fmu/AviatorNeck.fmu")]
     fmu: PathBuf,
-    /// Output folder (CSV and PNG per posture).
+    /// Output folder (the table and PNG figures per posture).
     #[arg(long, default_value = "out/acm")]
     out: PathBuf,
     /// Simulated duration (s) (the profile holds its last value beyond 300 s).
@@ -49,10 +54,10 @@ struct Args {
     /// Communication step (s) (the FMU's internal step is 1 ms).
     #[arg(long, default_value_t = 0.01)]
     step: f64,
-    /// Interval between CSV rows (s), a whole multiple of --step; default: every step.
+    /// Interval between table rows (s), a whole multiple of --step; default: every step.
     #[arg(long)]
     output_interval: Option<f64>,
-    /// CSV columns beside time_s and gz_g: comma-separated FMU variable names, `*` matching any
+    /// Table columns beside time_s and gz_g: comma-separated FMU variable names, `*` matching any
     /// text (for example `level.C7_T1.*,muscle.*.fatigued`); default: every Real input and output
     /// and posture_held.
     #[arg(long, value_delimiter = ',')]
@@ -63,17 +68,29 @@ struct Args {
     /// Postures run at the same time, each in a thread of its own (1 or 2).
     #[arg(long, default_value_t = 2)]
     jobs: usize,
+    /// Table of each posture: csv (outputs.csv), parquet (outputs.parquet: columnar, zstd) or
+    /// both.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    format: Format,
 }
 
-/// What the CSV of one posture holds: every `rows_every`-th communication point, the columns of
+/// The table format(s) written per posture.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Format {
+    Csv,
+    Parquet,
+    Both,
+}
+
+/// What the table of one posture holds: every `rows_every`-th communication point, the columns of
 /// the full row (time, +Gz, the Real inputs, the Real outputs, posture_held) at `columns`.
-struct CsvPlan {
+struct TablePlan {
     header: Vec<String>,
     columns: Vec<usize>,
     rows_every: usize,
 }
 
-impl CsvPlan {
+impl TablePlan {
     /// Picks the columns of `full` (the names of the full row) matching `patterns` (all when
     /// empty; time_s and gz_g always); an error names a pattern that matches nothing.
     fn new(args: &Args, full: &[String]) -> Result<Self, String> {
@@ -103,7 +120,7 @@ impl CsvPlan {
             columns
                 .extend((2..full.len()).filter(|&i| patterns.iter().any(|m| m.matches(&full[i]))));
         }
-        Ok(CsvPlan {
+        Ok(TablePlan {
             header: columns.iter().map(|&i| full[i].clone()).collect(),
             columns,
             rows_every: rows_every as usize,
@@ -241,9 +258,20 @@ fn simulate(
     header.extend(input_names.iter().cloned());
     header.extend(output_names.iter().cloned());
     header.push("posture_held".to_string());
-    let plan = CsvPlan::new(args, &header)?;
-    let mut log =
-        CsvLog::create(&dir.join("outputs.csv"), &plan.header).map_err(|e| e.to_string())?;
+    let plan = TablePlan::new(args, &header)?;
+    let mut csv_log = match args.format {
+        Format::Csv | Format::Both => Some(
+            CsvLog::create(&dir.join("outputs.csv"), &plan.header).map_err(|e| e.to_string())?,
+        ),
+        Format::Parquet => None,
+    };
+    let mut parquet_log = match args.format {
+        Format::Parquet | Format::Both => Some(ParquetLog::create(
+            &dir.join("outputs.parquet"),
+            &plan.header,
+        )?),
+        Format::Csv => None,
+    };
     let n = (args.duration / args.step).round() as usize;
     let bar = bars.add(progress_bar(n, name)?);
     let mut u = vec![0.0; input_vrs.len()];
@@ -279,12 +307,22 @@ fn simulate(
             for (p, &c) in picked.iter_mut().zip(&plan.columns) {
                 *p = row[c];
             }
-            log.row(&picked).map_err(|e| e.to_string())?;
+            if let Some(log) = csv_log.as_mut() {
+                log.row(&picked).map_err(|e| e.to_string())?;
+            }
+            if let Some(log) = parquet_log.as_mut() {
+                log.row(&picked)?;
+            }
         }
         s.push(t, gz, &y, held[0] != 0);
     }
     bar.finish();
-    log.flush().map_err(|e| e.to_string())?;
+    if let Some(log) = csv_log.as_mut() {
+        log.flush().map_err(|e| e.to_string())?;
+    }
+    if let Some(log) = parquet_log {
+        log.finish()?;
+    }
     FmiInstance::terminate(&mut inst).map_err(fail("terminate"))?;
     Ok(s)
 }
