@@ -14,6 +14,9 @@
 //! `cargo bench --bench fmi_step [-- --blocks 40 --block 20 --g 7.5 --posture look-ahead]`
 //! (package the FMU first: `cargo run --release -p fmu-build`).
 
+#[path = "common/context.rs"]
+mod context;
+
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -77,6 +80,7 @@ fn references(import: &Fmi2Import, names: &[String]) -> Vec<u32> {
 }
 
 fn main() {
+    println!("{}", context::banner("fmi_step"));
     let blocks: usize = arg("--blocks", 40);
     let per_block: usize = arg("--block", 20);
     let g: f64 = arg("--g", 7.5);

@@ -9,6 +9,9 @@
 //!
 //! `cargo bench --bench instances [-- --instances 8 --steps 2000]`
 
+#[path = "common/context.rs"]
+mod context;
+
 use std::time::Instant;
 
 use aviator_neck::model::Model;
@@ -62,6 +65,7 @@ fn run(sims: &mut [Simulator], steps: usize) -> f64 {
 }
 
 fn main() {
+    println!("{}", context::banner("instances"));
     let n = arg("--instances", 8).max(2);
     let steps = arg("--steps", 2000);
     let neck = read_osim_file(&PackagedModel::HyoidNeck.osim()).expect("HYOID model");

@@ -8,6 +8,9 @@
 //! `-- --no-opensim` to skip the peer; `-- --only look-ahead|check-6|independent` to run one
 //! mode, as for counting its instructions under callgrind).
 
+#[path = "common/context.rs"]
+mod context;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -89,6 +92,7 @@ fn opensim_so_per_frame() -> Result<f64, String> {
 }
 
 fn main() {
+    println!("{}", context::banner("step_stages"));
     let args: Vec<String> = std::env::args().collect();
     let steps = args
         .iter()

@@ -19,6 +19,9 @@ use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
+#[path = "common/context.rs"]
+mod context;
+
 use aviator_neck::model::Model;
 use aviator_neck::model::osim::read_osim_file;
 use aviator_neck::model::packaged::PackagedModel;
@@ -45,12 +48,6 @@ fn flag(name: &str) -> bool {
     std::env::args().any(|a| a == name)
 }
 
-fn load_average() -> String {
-    std::fs::read_to_string("/proc/loadavg")
-        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
-        .unwrap_or_else(|_| "unknown".into())
-}
-
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -71,26 +68,6 @@ fn cargo(args: &[&str]) {
     }
 }
 
-/// The output of `git args`, trimmed, if git ran.
-fn git(args: &[&str]) -> Option<String> {
-    Command::new("git")
-        .args(args)
-        .current_dir(root())
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-}
-
-/// The checkout's commit, and whether tracked files differ from it.
-fn commit() -> String {
-    let head = git(&["rev-parse", "--short", "HEAD"]).unwrap_or_else(|| "unknown".into());
-    match git(&["status", "--porcelain", "--untracked-files=no"]) {
-        Some(s) if !s.is_empty() => format!("{head} with local changes"),
-        _ => head,
-    }
-}
-
 fn main_job(repeats: usize) {
     cargo(&["build", "--release", "-q", "--example", "acm_study"]);
     cargo(&["run", "--release", "-q", "-p", "fmu-build"]);
@@ -99,7 +76,7 @@ fn main_job(repeats: usize) {
     let out = tempfile::tempdir().expect("temporary folder");
     let mut walls = Vec::new();
     for k in 0..repeats {
-        let load = load_average();
+        let load = context::load_average();
         let start = Instant::now();
         let status = Command::new(&binary)
             .arg("--fmu")
@@ -184,7 +161,7 @@ fn main() {
     let repeats = arg("--repeats", 2usize);
     let runs = arg("--runs", 8usize).max(2);
     let duration = arg("--duration", 30.0f64);
-    println!("commit {}, load average {}", commit(), load_average());
+    println!("{}", context::banner("study bench"));
     if !flag("--no-main-job") {
         main_job(repeats.max(1));
     }
@@ -193,7 +170,7 @@ fn main() {
     let simulated = runs as f64 * duration;
     let mut secs = [0.0; 2];
     for (threads, slot) in [1, 2].into_iter().zip(&mut secs) {
-        let load = load_average();
+        let load = context::load_average();
         *slot = run_sweep(&neck, &configs, threads);
         println!(
             "sweep on {threads} thread(s): {runs} runs of {duration} s in {:.2} s: {:.2} runs/s, \
