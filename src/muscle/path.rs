@@ -249,8 +249,21 @@ struct ArmColumn {
 struct ArmProduct {
     /// Index of `J_b,r` in [`ReducedMap::entries`].
     entry: u32,
-    /// Index of (m, r) in [`PathWorkspace::arm_columns`].
-    column: u32,
+    /// Index of (m, r) in the column-major storage of `moment_arm_reduced`, where the products
+    /// are summed.
+    store: u32,
+}
+
+/// A reduced column that some muscle has a moment arm about, with the rows of
+/// `moment_arm_reduced` it can be nonzero in: zeroed before the products, read for the speeds.
+#[derive(Debug, Clone)]
+struct ArmBand {
+    /// Reduced column r.
+    reduced: usize,
+    /// Full index of reduced coordinate r (q̇_r is read from q̇_full there).
+    full: usize,
+    /// The muscles from the first to the last with an arm about r.
+    rows: std::ops::Range<usize>,
 }
 
 /// Path structure (fixed) and per-state results for every muscle.
@@ -265,9 +278,8 @@ pub struct PathWorkspace {
     /// Muscle of each slot.
     slot_muscle: Vec<u32>,
     n_bodies: usize,
-    /// Every muscle's reduced moment arms while they are summed, aligned with `arm_columns` (m)
-    /// (one flat array, so that one fill per step zeroes them all).
-    arm_value: Vec<f64>,
+    /// The reduced columns with moment arms, ascending, each with its band of muscles.
+    arm_bands: Vec<ArmBand>,
     /// Per muscle, the reduced moment arms it computes, in ascending column order; flat over
     /// muscles. Its other entries of `moment_arm_reduced` are zero from the start and never
     /// written.
@@ -276,7 +288,8 @@ pub struct PathWorkspace {
     products: Vec<ArmProduct>,
     /// Number of products of each body slot (flat over muscles, like `slot_body`).
     slot_products: Vec<u32>,
-    /// Per moving-point term, (index in `arm_columns`, C entry) of its reduced columns.
+    /// Per moving-point term, (index in the storage of `moment_arm_reduced`, C entry) of its
+    /// reduced columns.
     moving_reduced: Vec<Vec<(usize, f64)>>,
 
     // ---- valid after muscle_paths ----
@@ -509,16 +522,12 @@ impl PathWorkspace {
                         });
                     }
                 }
-                let columns = &arm_columns[first_column..];
-                let position = |r: usize| {
-                    first_column + columns.iter().position(|c| c.reduced == r).unwrap_or(0)
-                };
                 for (slot, &b) in bodies.iter().enumerate() {
                     for &(r, e) in rm.columns(b) {
                         if summed.contains(&r) {
                             products.push(ArmProduct {
                                 entry: index_u32(e),
-                                column: index_u32(position(r)),
+                                store: index_u32(m + r * nm),
                             });
                             slot_products[mm.first_slot + slot] += 1;
                         }
@@ -528,7 +537,7 @@ impl PathWorkspace {
                     if tm.0 == m {
                         *per_term = rm.coordinate_columns[tm.1]
                             .iter()
-                            .map(|&(r, v)| (position(r), v))
+                            .map(|&(r, v)| (m + r * nm, v))
                             .collect();
                     }
                 }
@@ -556,7 +565,7 @@ impl PathWorkspace {
             slot_muscle,
             slot_body,
             n_bodies: nb,
-            arm_value: vec![0.0; arm_columns.len()],
+            arm_bands: arm_bands(&arm_columns),
             arm_columns,
             products,
             slot_products,
@@ -623,6 +632,26 @@ impl PathWorkspace {
         }
         Ok(())
     }
+}
+
+/// The reduced columns that `arm_columns` fill, ascending, each with the range of muscles that
+/// have an arm about it.
+fn arm_bands(arm_columns: &[ArmColumn]) -> Vec<ArmBand> {
+    let mut bands: Vec<ArmBand> = Vec::new();
+    let mut columns: Vec<&ArmColumn> = arm_columns.iter().collect();
+    columns.sort_by_key(|c| (c.reduced, c.muscle));
+    for c in columns {
+        let m = c.muscle as usize;
+        match bands.last_mut() {
+            Some(b) if b.reduced == c.reduced => b.rows.end = m + 1,
+            _ => bands.push(ArmBand {
+                reduced: c.reduced,
+                full: c.full as usize,
+                rows: m..m + 1,
+            }),
+        }
+    }
+    bands
 }
 
 /// An index as stored in the compact per-step tables (models have far fewer than 2³² points,
@@ -696,8 +725,7 @@ fn straight_paths(
         slot_wrench,
         moving_generalized,
         moving,
-        arm_value,
-        arm_columns,
+        arm_bands,
         products,
         slot_products,
         moving_reduced,
@@ -763,8 +791,14 @@ fn straight_paths(
     if let Some(rm) = reduced.as_ref() {
         // R_r[m, r] = Σ_slots J_b,r · w_s, each arm adding its slots in order, over the
         // precomputed products (structural zeros and columns that sum to zero left out),
-        // grouped by slot so that each wrench is read once; then the moving-point terms.
-        arm_value.fill(0.0);
+        // grouped by slot so that each wrench is read once; then the moving-point terms. The
+        // sums go straight into the matrix, whose bands are zeroed first (the entries outside
+        // them are zero from the start and never written).
+        let nm = muscles.len();
+        let stored = moment_arm_reduced.as_mut_slice();
+        for band in arm_bands.iter() {
+            stored[band.reduced * nm..][band.rows.clone()].fill(0.0);
+        }
         let mut rest = &products[..];
         for (w, &n) in slot_wrench.iter().zip(slot_products.iter()) {
             let (these, later) = rest.split_at(n as usize);
@@ -772,20 +806,24 @@ fn straight_paths(
             // A local copy keeps the wrench in registers across the products.
             let w = *w;
             for p in these {
-                arm_value[p.column as usize] += rm.entries[p.entry as usize].dot(&w);
+                stored[p.store as usize] += rm.entries[p.entry as usize].dot(&w);
             }
         }
         for (per_term, &g) in moving_reduced.iter().zip(moving_generalized.iter()) {
-            for &(column, v) in per_term {
-                arm_value[column] += v * g;
+            for &(store, v) in per_term {
+                stored[store] += v * g;
             }
         }
-        // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order.
+        // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order, a band at a time. The band's zeros
+        // change no sum (x − 0·q̇ is x, and a sum that starts at +0 never becomes −0), so each
+        // speed has the bits of the sum over its own arms only.
         lengthening_speed.fill(0.0);
-        let stored = moment_arm_reduced.as_mut_slice();
-        for (c, &a) in arm_columns.iter().zip(arm_value.iter()) {
-            stored[c.store as usize] = a;
-            lengthening_speed[c.muscle as usize] -= a * qd[c.full as usize];
+        for band in arm_bands.iter() {
+            let qd_r = qd[band.full];
+            let column = &stored[band.reduced * nm..][band.rows.clone()];
+            for (l, &a) in lengthening_speed[band.rows.clone()].iter_mut().zip(column) {
+                *l -= a * qd_r;
+            }
         }
     }
     if full {
