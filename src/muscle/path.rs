@@ -226,6 +226,9 @@ struct MuscleModel {
     products: std::ops::Range<usize>,
     /// Range of its conditional and moving points in [`PathWorkspace::special`].
     special: std::ops::Range<usize>,
+    /// Whether it has conditional points (whose activity [`path_points`] follows; without
+    /// them every point is active and [`active_path`] does the same sums).
+    conditional: bool,
     /// Range of its moving-point terms in [`PathWorkspace::moving`].
     moving: std::ops::Range<usize>,
 }
@@ -457,6 +460,9 @@ impl PathWorkspace {
                 arm_columns: 0..0,
                 products: 0..0,
                 special: first_special..special.len(),
+                conditional: special[first_special..]
+                    .iter()
+                    .any(|s| matches!(s.kind, SpecialKind::Conditional { .. })),
                 moving: 0..0,
             });
         }
@@ -737,8 +743,11 @@ fn straight_paths(
     }
     // Every point where its body puts it, in one loop with no branch on the point's kind; then
     // the few conditional points' activity and moving points' locations.
+    // The poses as a local slice: otherwise its length and address are reloaded for every point
+    // (the stores to the points might, for the compiler, change them).
+    let x_ground_body = &dws.x_ground_body[..];
     for (g, p) in point_ground.iter_mut().zip(points.iter()) {
-        *g = dws.x_ground_body[p.body as usize].transform_point(&p.location);
+        *g = x_ground_body[p.body as usize].transform_point(&p.location);
     }
     point_active.fill(true);
     for sp in special.iter() {
@@ -763,6 +772,15 @@ fn straight_paths(
     slot_wrench.fill(SpatialForce::zero());
     for (mm, l) in muscles.iter().zip(length.iter_mut()) {
         let pts = mm.first_point..mm.first_point + mm.n_points;
+        if !mm.conditional {
+            *l = active_path(
+                &points[pts.clone()],
+                &point_ground[pts.clone()],
+                &mut point_force[pts],
+                slot_wrench,
+            );
+            continue;
+        }
         *l = path_points(
             &points[pts.clone()],
             &point_ground[pts.clone()],
@@ -976,6 +994,40 @@ fn path_points(
     if let Some((i, pi, fi)) = prev {
         force[i] = fi;
         add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+    }
+    total
+}
+
+/// [`path_points`] for a path whose points are all active: the same forces, wrenches and
+/// length to the bit, without tracking the last active point. A point's force is
+/// `(0 − u_in) + u_out` as there (an absent or degenerate segment's `u` is zero: adding or
+/// subtracting +0 changes no value that path_points forms, which is never −0).
+fn active_path(
+    points: &[PointModel],
+    ground: &[Vector3<f64>],
+    force: &mut [Vector3<f64>],
+    slots: &mut [SpatialForce],
+) -> f64 {
+    let mut total = 0.0;
+    let mut u_in = Vector3::zeros();
+    let n = ground.len().min(points.len()).min(force.len());
+    for k in 0..n {
+        let p = ground[k];
+        let mut u_out = Vector3::zeros();
+        if k + 1 < n {
+            let d = ground[k + 1] - p;
+            let len = d.norm();
+            total += len;
+            if len > 1e-12 {
+                u_out = d / len;
+            }
+        }
+        let mut f = Vector3::zeros();
+        f -= u_in;
+        f += u_out;
+        force[k] = f;
+        add_point_force(&mut slots[points[k].slot as usize], &p, &f);
+        u_in = u_out;
     }
     total
 }
