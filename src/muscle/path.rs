@@ -222,8 +222,6 @@ struct MuscleModel {
     coordinates: Vec<usize>,
     /// Range in [`PathWorkspace::arm_columns`] (empty without a coupling).
     arm_columns: std::ops::Range<usize>,
-    /// Range in [`PathWorkspace::products`].
-    products: std::ops::Range<usize>,
     /// Range of its conditional and moving points in [`PathWorkspace::special`].
     special: std::ops::Range<usize>,
     /// Whether it has conditional points (whose activity [`path_points`] follows; without
@@ -291,6 +289,9 @@ pub struct PathWorkspace {
     products: Vec<ArmProduct>,
     /// Number of products of each body slot (flat over muscles, like `slot_body`).
     slot_products: Vec<u32>,
+    /// Per slot, the slot of the next muscle whose products it also computes, or `u32::MAX`
+    /// ([`pair_muscles`]).
+    slot_partner: Vec<u32>,
     /// Per moving-point term, (index in the storage of `moment_arm_reduced`, C entry) of its
     /// reduced columns.
     moving_reduced: Vec<Vec<(usize, f64)>>,
@@ -458,7 +459,6 @@ impl PathWorkspace {
                 spanned,
                 coordinates,
                 arm_columns: 0..0,
-                products: 0..0,
                 special: first_special..special.len(),
                 conditional: special[first_special..]
                     .iter()
@@ -505,7 +505,6 @@ impl PathWorkspace {
                 let entry =
                     |b: usize, r: usize| rm.columns(b).iter().find(|c| c.0 == r).map(|c| c.1);
                 let first_column = arm_columns.len();
-                let first_product = products.len();
                 let mut summed = Vec::new();
                 for r in 0..rm.n_reduced {
                     let e0 = entry(bodies[0], r);
@@ -548,9 +547,9 @@ impl PathWorkspace {
                     }
                 }
                 mm.arm_columns = first_column..arm_columns.len();
-                mm.products = first_product..products.len();
             }
         }
+        let slot_partner = pair_muscles(&muscles, &slot_body, &mut products, &mut slot_products);
         let wrapped = if model.wrapping.is_empty() {
             None
         } else {
@@ -575,6 +574,7 @@ impl PathWorkspace {
             arm_columns,
             products,
             slot_products,
+            slot_partner,
             moving_reduced,
             length: vec![0.0; nm],
             lengthening_speed: vec![0.0; nm],
@@ -638,6 +638,102 @@ impl PathWorkspace {
         }
         Ok(())
     }
+}
+
+/// Pairs muscle m with m + 1 when both have the same bodies in the same slot order and the
+/// same products (so the same reduced columns): the step then computes the two muscles'
+/// products side by side, reading each Jacobian entry once for both. Their arms are stored next
+/// to each other (`m + r·n`, column-major), so each pair of sums is one load and one store. The
+/// second muscle's products leave the table; returns each slot's partner (`u32::MAX` if none).
+/// Every arm still adds its slots' products in slot order, so the sums are the same.
+fn pair_muscles(
+    muscles: &[MuscleModel],
+    slot_body: &[usize],
+    products: &mut Vec<ArmProduct>,
+    slot_products: &mut [u32],
+) -> Vec<u32> {
+    let ns = slot_body.len();
+    let mut slot_partner = vec![u32::MAX; ns];
+    let mut start = vec![0usize; ns + 1];
+    for s in 0..ns {
+        start[s + 1] = start[s] + slot_products[s] as usize;
+    }
+    let of_slot = |s: usize| &products[start[s]..start[s + 1]];
+    // The products of slot `s` of muscle `m`, with the muscle taken out of the store index.
+    let same = |a: usize, b: usize, s: usize, t: usize| {
+        let (pa, pb) = (of_slot(s), of_slot(t));
+        pa.len() == pb.len()
+            && pa
+                .iter()
+                .zip(pb)
+                .all(|(p, q)| p.entry == q.entry && p.store as usize - a == q.store as usize - b)
+    };
+    let mut dropped = vec![false; ns];
+    let mut m = 0;
+    while m + 1 < muscles.len() {
+        let (a, b) = (&muscles[m], &muscles[m + 1]);
+        let slots_a = a.first_slot..a.first_slot + a.n_slots;
+        let pairable = a.n_slots == b.n_slots
+            && slots_a.clone().any(|s| slot_products[s] > 0)
+            && slots_a.clone().all(|s| {
+                let t = s - a.first_slot + b.first_slot;
+                slot_body[s] == slot_body[t] && same(m, m + 1, s, t)
+            });
+        if !pairable {
+            m += 1;
+            continue;
+        }
+        for s in slots_a {
+            let t = s - a.first_slot + b.first_slot;
+            slot_partner[s] = index_u32(t);
+            dropped[t] = true;
+        }
+        m += 2;
+    }
+    let mut kept = Vec::with_capacity(products.len());
+    for s in 0..ns {
+        if dropped[s] {
+            slot_products[s] = 0;
+        } else {
+            kept.extend_from_slice(&products[start[s]..start[s + 1]]);
+        }
+    }
+    *products = kept;
+    slot_partner
+}
+
+/// Two slot wrenches side by side, component by component.
+#[inline]
+fn wrench_pair(a: &SpatialForce, b: &SpatialForce) -> [[f64; 2]; 6] {
+    [
+        [a.angular.x, b.angular.x],
+        [a.angular.y, b.angular.y],
+        [a.angular.z, b.angular.z],
+        [a.linear.x, b.linear.x],
+        [a.linear.y, b.linear.y],
+        [a.linear.z, b.linear.z],
+    ]
+}
+
+/// `e · w` for both wrenches of a pair, each summed as [`SpatialMotion::dot`] sums it
+/// (`(ω_x n_x + ω_y n_y) + ω_z n_z`, the same for the linear part, then their sum).
+#[inline]
+fn dot_pair(e: &SpatialMotion, w: &[[f64; 2]; 6]) -> [f64; 2] {
+    let x = [
+        e.angular.x,
+        e.angular.y,
+        e.angular.z,
+        e.linear.x,
+        e.linear.y,
+        e.linear.z,
+    ];
+    let mut out = [0.0; 2];
+    for (l, o) in out.iter_mut().enumerate() {
+        let angular = x[0] * w[0][l] + x[1] * w[1][l] + x[2] * w[2][l];
+        let linear = x[3] * w[3][l] + x[4] * w[4][l] + x[5] * w[5][l];
+        *o = angular + linear;
+    }
+    out
 }
 
 /// The reduced columns that `arm_columns` fill, ascending, each with the range of muscles that
@@ -734,6 +830,7 @@ fn straight_paths(
         arm_bands,
         products,
         slot_products,
+        slot_partner,
         moving_reduced,
         ..
     } = pws;
@@ -818,9 +915,22 @@ fn straight_paths(
             stored[band.reduced * nm..][band.rows.clone()].fill(0.0);
         }
         let mut rest = &products[..];
-        for (w, &n) in slot_wrench.iter().zip(slot_products.iter()) {
+        let slots = slot_products.iter().zip(slot_partner.iter());
+        for (w, (&n, &partner)) in slot_wrench.iter().zip(slots) {
             let (these, later) = rest.split_at(n as usize);
             rest = later;
+            if let Some(w2) = slot_wrench.get(partner as usize) {
+                // The same products for the next muscle, side by side (its arms are stored
+                // next to these).
+                let w = wrench_pair(w, w2);
+                for p in these {
+                    let d = dot_pair(&rm.entries[p.entry as usize], &w);
+                    let s = &mut stored[p.store as usize..p.store as usize + 2];
+                    s[0] += d[0];
+                    s[1] += d[1];
+                }
+                continue;
+            }
             // A local copy keeps the wrench in registers across the products.
             let w = *w;
             for p in these {
