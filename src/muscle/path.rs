@@ -274,6 +274,10 @@ pub struct PathWorkspace {
     points: Vec<PointModel>,
     /// The conditional and moving points, flat in muscle and path order.
     special: Vec<SpecialPoint>,
+    /// Every point (flat index, location on its body) grouped by body, in body order.
+    body_points: Vec<(u32, Vector3<f64>)>,
+    /// The bodies that carry path points, with how many `body_points` each has.
+    point_bodies: Vec<(u32, u32)>,
     /// Body of each slot (flat over muscles).
     slot_body: Vec<usize>,
     /// Muscle of each slot.
@@ -549,6 +553,7 @@ impl PathWorkspace {
                 mm.arm_columns = first_column..arm_columns.len();
             }
         }
+        let (body_points, point_bodies) = points_by_body(&points);
         let slot_partner = pair_muscles(&muscles, &slot_body, &mut products, &mut slot_products);
         let wrapped = if model.wrapping.is_empty() {
             None
@@ -567,6 +572,8 @@ impl PathWorkspace {
             muscles,
             points,
             special,
+            body_points,
+            point_bodies,
             slot_muscle,
             slot_body,
             n_bodies: nb,
@@ -638,6 +645,25 @@ impl PathWorkspace {
         }
         Ok(())
     }
+}
+
+/// The points grouped by body, in body order, each group in point order: (flat index, location)
+/// and (body, group size).
+fn points_by_body(points: &[PointModel]) -> (Vec<(u32, Vector3<f64>)>, Vec<(u32, u32)>) {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&k| (points[k].body, k));
+    let mut bodies: Vec<(u32, u32)> = Vec::new();
+    for &k in &order {
+        match bodies.last_mut() {
+            Some((b, n)) if *b == points[k].body => *n += 1,
+            _ => bodies.push((points[k].body, 1)),
+        }
+    }
+    let grouped = order
+        .iter()
+        .map(|&k| (index_u32(k), points[k].location))
+        .collect();
+    (grouped, bodies)
 }
 
 /// Pairs muscle m with m + 1 when both have the same bodies in the same slot order and the
@@ -815,6 +841,8 @@ fn straight_paths(
         muscles,
         points,
         special,
+        body_points,
+        point_bodies,
         length,
         lengthening_speed,
         moment_arm,
@@ -838,13 +866,20 @@ fn straight_paths(
     if let Some(rm) = reduced.as_mut() {
         rm.update_jacobians(dws);
     }
-    // Every point where its body puts it, in one loop with no branch on the point's kind; then
+    // Every point where its body puts it, body by body with no branch on the point's kind; then
     // the few conditional points' activity and moving points' locations.
     // The poses as a local slice: otherwise its length and address are reloaded for every point
     // (the stores to the points might, for the compiler, change them).
     let x_ground_body = &dws.x_ground_body[..];
-    for (g, p) in point_ground.iter_mut().zip(points.iter()) {
-        *g = x_ground_body[p.body as usize].transform_point(&p.location);
+    let mut rest = &body_points[..];
+    for &(b, n) in point_bodies.iter() {
+        let (these, later) = rest.split_at(n as usize);
+        rest = later;
+        // A local copy keeps the pose in registers across the body's points.
+        let x = x_ground_body[b as usize];
+        for &(k, location) in these {
+            point_ground[k as usize] = x.transform_point(&location);
+        }
     }
     point_active.fill(true);
     for sp in special.iter() {
