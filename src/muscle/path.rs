@@ -222,10 +222,11 @@ struct MuscleModel {
     coordinates: Vec<usize>,
     /// Range in [`PathWorkspace::arm_columns`] (empty without a coupling).
     arm_columns: std::ops::Range<usize>,
-    /// Range in [`PathWorkspace::products`].
-    products: std::ops::Range<usize>,
     /// Range of its conditional and moving points in [`PathWorkspace::special`].
     special: std::ops::Range<usize>,
+    /// Whether it has conditional points (whose activity [`path_points`] follows; without
+    /// them every point is active and [`active_path`] does the same sums).
+    conditional: bool,
     /// Range of its moving-point terms in [`PathWorkspace::moving`].
     moving: std::ops::Range<usize>,
 }
@@ -249,8 +250,21 @@ struct ArmColumn {
 struct ArmProduct {
     /// Index of `J_b,r` in [`ReducedMap::entries`].
     entry: u32,
-    /// Index of (m, r) in [`PathWorkspace::arm_columns`].
-    column: u32,
+    /// Index of (m, r) in the column-major storage of `moment_arm_reduced`, where the products
+    /// are summed.
+    store: u32,
+}
+
+/// A reduced column that some muscle has a moment arm about, with the rows of
+/// `moment_arm_reduced` it can be nonzero in: zeroed before the products, read for the speeds.
+#[derive(Debug, Clone)]
+struct ArmBand {
+    /// Reduced column r.
+    reduced: usize,
+    /// Full index of reduced coordinate r (q̇_r is read from q̇_full there).
+    full: usize,
+    /// The muscles from the first to the last with an arm about r.
+    rows: std::ops::Range<usize>,
 }
 
 /// Path structure (fixed) and per-state results for every muscle.
@@ -260,14 +274,17 @@ pub struct PathWorkspace {
     points: Vec<PointModel>,
     /// The conditional and moving points, flat in muscle and path order.
     special: Vec<SpecialPoint>,
+    /// Every point (flat index, location on its body) grouped by body, in body order.
+    body_points: Vec<(u32, Vector3<f64>)>,
+    /// The bodies that carry path points, with how many `body_points` each has.
+    point_bodies: Vec<(u32, u32)>,
     /// Body of each slot (flat over muscles).
     slot_body: Vec<usize>,
     /// Muscle of each slot.
     slot_muscle: Vec<u32>,
     n_bodies: usize,
-    /// Every muscle's reduced moment arms while they are summed, aligned with `arm_columns` (m)
-    /// (one flat array, so that one fill per step zeroes them all).
-    arm_value: Vec<f64>,
+    /// The reduced columns with moment arms, ascending, each with its band of muscles.
+    arm_bands: Vec<ArmBand>,
     /// Per muscle, the reduced moment arms it computes, in ascending column order; flat over
     /// muscles. Its other entries of `moment_arm_reduced` are zero from the start and never
     /// written.
@@ -276,7 +293,11 @@ pub struct PathWorkspace {
     products: Vec<ArmProduct>,
     /// Number of products of each body slot (flat over muscles, like `slot_body`).
     slot_products: Vec<u32>,
-    /// Per moving-point term, (index in `arm_columns`, C entry) of its reduced columns.
+    /// Per slot, the slot of the next muscle whose products it also computes, or `u32::MAX`
+    /// ([`pair_muscles`]).
+    slot_partner: Vec<u32>,
+    /// Per moving-point term, (index in the storage of `moment_arm_reduced`, C entry) of its
+    /// reduced columns.
     moving_reduced: Vec<Vec<(usize, f64)>>,
 
     // ---- valid after muscle_paths ----
@@ -442,8 +463,10 @@ impl PathWorkspace {
                 spanned,
                 coordinates,
                 arm_columns: 0..0,
-                products: 0..0,
                 special: first_special..special.len(),
+                conditional: special[first_special..]
+                    .iter()
+                    .any(|s| matches!(s.kind, SpecialKind::Conditional { .. })),
                 moving: 0..0,
             });
         }
@@ -486,7 +509,6 @@ impl PathWorkspace {
                 let entry =
                     |b: usize, r: usize| rm.columns(b).iter().find(|c| c.0 == r).map(|c| c.1);
                 let first_column = arm_columns.len();
-                let first_product = products.len();
                 let mut summed = Vec::new();
                 for r in 0..rm.n_reduced {
                     let e0 = entry(bodies[0], r);
@@ -509,16 +531,12 @@ impl PathWorkspace {
                         });
                     }
                 }
-                let columns = &arm_columns[first_column..];
-                let position = |r: usize| {
-                    first_column + columns.iter().position(|c| c.reduced == r).unwrap_or(0)
-                };
                 for (slot, &b) in bodies.iter().enumerate() {
                     for &(r, e) in rm.columns(b) {
                         if summed.contains(&r) {
                             products.push(ArmProduct {
                                 entry: index_u32(e),
-                                column: index_u32(position(r)),
+                                store: index_u32(m + r * nm),
                             });
                             slot_products[mm.first_slot + slot] += 1;
                         }
@@ -528,14 +546,15 @@ impl PathWorkspace {
                     if tm.0 == m {
                         *per_term = rm.coordinate_columns[tm.1]
                             .iter()
-                            .map(|&(r, v)| (position(r), v))
+                            .map(|&(r, v)| (m + r * nm, v))
                             .collect();
                     }
                 }
                 mm.arm_columns = first_column..arm_columns.len();
-                mm.products = first_product..products.len();
             }
         }
+        let (body_points, point_bodies) = points_by_body(&points);
+        let slot_partner = pair_muscles(&muscles, &slot_body, &mut products, &mut slot_products);
         let wrapped = if model.wrapping.is_empty() {
             None
         } else {
@@ -553,13 +572,16 @@ impl PathWorkspace {
             muscles,
             points,
             special,
+            body_points,
+            point_bodies,
             slot_muscle,
             slot_body,
             n_bodies: nb,
-            arm_value: vec![0.0; arm_columns.len()],
+            arm_bands: arm_bands(&arm_columns),
             arm_columns,
             products,
             slot_products,
+            slot_partner,
             moving_reduced,
             length: vec![0.0; nm],
             lengthening_speed: vec![0.0; nm],
@@ -625,6 +647,141 @@ impl PathWorkspace {
     }
 }
 
+/// The points grouped by body, in body order, each group in point order: (flat index, location)
+/// and (body, group size).
+fn points_by_body(points: &[PointModel]) -> (Vec<(u32, Vector3<f64>)>, Vec<(u32, u32)>) {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&k| (points[k].body, k));
+    let mut bodies: Vec<(u32, u32)> = Vec::new();
+    for &k in &order {
+        match bodies.last_mut() {
+            Some((b, n)) if *b == points[k].body => *n += 1,
+            _ => bodies.push((points[k].body, 1)),
+        }
+    }
+    let grouped = order
+        .iter()
+        .map(|&k| (index_u32(k), points[k].location))
+        .collect();
+    (grouped, bodies)
+}
+
+/// Pairs muscle m with m + 1 when both have the same bodies in the same slot order and the
+/// same products (so the same reduced columns): the step then computes the two muscles'
+/// products side by side, reading each Jacobian entry once for both. Their arms are stored next
+/// to each other (`m + r·n`, column-major), so each pair of sums is one load and one store. The
+/// second muscle's products leave the table; returns each slot's partner (`u32::MAX` if none).
+/// Every arm still adds its slots' products in slot order, so the sums are the same.
+fn pair_muscles(
+    muscles: &[MuscleModel],
+    slot_body: &[usize],
+    products: &mut Vec<ArmProduct>,
+    slot_products: &mut [u32],
+) -> Vec<u32> {
+    let ns = slot_body.len();
+    let mut slot_partner = vec![u32::MAX; ns];
+    let mut start = vec![0usize; ns + 1];
+    for s in 0..ns {
+        start[s + 1] = start[s] + slot_products[s] as usize;
+    }
+    let of_slot = |s: usize| &products[start[s]..start[s + 1]];
+    // The products of slot `s` of muscle `m`, with the muscle taken out of the store index.
+    let same = |a: usize, b: usize, s: usize, t: usize| {
+        let (pa, pb) = (of_slot(s), of_slot(t));
+        pa.len() == pb.len()
+            && pa
+                .iter()
+                .zip(pb)
+                .all(|(p, q)| p.entry == q.entry && p.store as usize - a == q.store as usize - b)
+    };
+    let mut dropped = vec![false; ns];
+    let mut m = 0;
+    while m + 1 < muscles.len() {
+        let (a, b) = (&muscles[m], &muscles[m + 1]);
+        let slots_a = a.first_slot..a.first_slot + a.n_slots;
+        let pairable = a.n_slots == b.n_slots
+            && slots_a.clone().any(|s| slot_products[s] > 0)
+            && slots_a.clone().all(|s| {
+                let t = s - a.first_slot + b.first_slot;
+                slot_body[s] == slot_body[t] && same(m, m + 1, s, t)
+            });
+        if !pairable {
+            m += 1;
+            continue;
+        }
+        for s in slots_a {
+            let t = s - a.first_slot + b.first_slot;
+            slot_partner[s] = index_u32(t);
+            dropped[t] = true;
+        }
+        m += 2;
+    }
+    let mut kept = Vec::with_capacity(products.len());
+    for s in 0..ns {
+        if dropped[s] {
+            slot_products[s] = 0;
+        } else {
+            kept.extend_from_slice(&products[start[s]..start[s + 1]]);
+        }
+    }
+    *products = kept;
+    slot_partner
+}
+
+/// Two slot wrenches side by side, component by component.
+#[inline]
+fn wrench_pair(a: &SpatialForce, b: &SpatialForce) -> [[f64; 2]; 6] {
+    [
+        [a.angular.x, b.angular.x],
+        [a.angular.y, b.angular.y],
+        [a.angular.z, b.angular.z],
+        [a.linear.x, b.linear.x],
+        [a.linear.y, b.linear.y],
+        [a.linear.z, b.linear.z],
+    ]
+}
+
+/// `e · w` for both wrenches of a pair, each summed as [`SpatialMotion::dot`] sums it
+/// (`(ω_x n_x + ω_y n_y) + ω_z n_z`, the same for the linear part, then their sum).
+#[inline]
+fn dot_pair(e: &SpatialMotion, w: &[[f64; 2]; 6]) -> [f64; 2] {
+    let x = [
+        e.angular.x,
+        e.angular.y,
+        e.angular.z,
+        e.linear.x,
+        e.linear.y,
+        e.linear.z,
+    ];
+    let mut out = [0.0; 2];
+    for (l, o) in out.iter_mut().enumerate() {
+        let angular = x[0] * w[0][l] + x[1] * w[1][l] + x[2] * w[2][l];
+        let linear = x[3] * w[3][l] + x[4] * w[4][l] + x[5] * w[5][l];
+        *o = angular + linear;
+    }
+    out
+}
+
+/// The reduced columns that `arm_columns` fill, ascending, each with the range of muscles that
+/// have an arm about it.
+fn arm_bands(arm_columns: &[ArmColumn]) -> Vec<ArmBand> {
+    let mut bands: Vec<ArmBand> = Vec::new();
+    let mut columns: Vec<&ArmColumn> = arm_columns.iter().collect();
+    columns.sort_by_key(|c| (c.reduced, c.muscle));
+    for c in columns {
+        let m = c.muscle as usize;
+        match bands.last_mut() {
+            Some(b) if b.reduced == c.reduced => b.rows.end = m + 1,
+            _ => bands.push(ArmBand {
+                reduced: c.reduced,
+                full: c.full as usize,
+                rows: m..m + 1,
+            }),
+        }
+    }
+    bands
+}
+
 /// An index as stored in the compact per-step tables (models have far fewer than 2³² points,
 /// bodies or Jacobian entries).
 fn index_u32(i: usize) -> u32 {
@@ -684,6 +841,8 @@ fn straight_paths(
         muscles,
         points,
         special,
+        body_points,
+        point_bodies,
         length,
         lengthening_speed,
         moment_arm,
@@ -696,10 +855,10 @@ fn straight_paths(
         slot_wrench,
         moving_generalized,
         moving,
-        arm_value,
-        arm_columns,
+        arm_bands,
         products,
         slot_products,
+        slot_partner,
         moving_reduced,
         ..
     } = pws;
@@ -707,10 +866,20 @@ fn straight_paths(
     if let Some(rm) = reduced.as_mut() {
         rm.update_jacobians(dws);
     }
-    // Every point where its body puts it, in one loop with no branch on the point's kind; then
+    // Every point where its body puts it, body by body with no branch on the point's kind; then
     // the few conditional points' activity and moving points' locations.
-    for (g, p) in point_ground.iter_mut().zip(points.iter()) {
-        *g = dws.x_ground_body[p.body as usize].transform_point(&p.location);
+    // The poses as a local slice: otherwise its length and address are reloaded for every point
+    // (the stores to the points might, for the compiler, change them).
+    let x_ground_body = &dws.x_ground_body[..];
+    let mut rest = &body_points[..];
+    for &(b, n) in point_bodies.iter() {
+        let (these, later) = rest.split_at(n as usize);
+        rest = later;
+        // A local copy keeps the pose in registers across the body's points.
+        let x = x_ground_body[b as usize];
+        for &(k, location) in these {
+            point_ground[k as usize] = x.transform_point(&location);
+        }
     }
     point_active.fill(true);
     for sp in special.iter() {
@@ -735,6 +904,15 @@ fn straight_paths(
     slot_wrench.fill(SpatialForce::zero());
     for (mm, l) in muscles.iter().zip(length.iter_mut()) {
         let pts = mm.first_point..mm.first_point + mm.n_points;
+        if !mm.conditional {
+            *l = active_path(
+                &points[pts.clone()],
+                &point_ground[pts.clone()],
+                &mut point_force[pts],
+                slot_wrench,
+            );
+            continue;
+        }
         *l = path_points(
             &points[pts.clone()],
             &point_ground[pts.clone()],
@@ -763,29 +941,52 @@ fn straight_paths(
     if let Some(rm) = reduced.as_ref() {
         // R_r[m, r] = Σ_slots J_b,r · w_s, each arm adding its slots in order, over the
         // precomputed products (structural zeros and columns that sum to zero left out),
-        // grouped by slot so that each wrench is read once; then the moving-point terms.
-        arm_value.fill(0.0);
+        // grouped by slot so that each wrench is read once; then the moving-point terms. The
+        // sums go straight into the matrix, whose bands are zeroed first (the entries outside
+        // them are zero from the start and never written).
+        let nm = muscles.len();
+        let stored = moment_arm_reduced.as_mut_slice();
+        for band in arm_bands.iter() {
+            stored[band.reduced * nm..][band.rows.clone()].fill(0.0);
+        }
         let mut rest = &products[..];
-        for (w, &n) in slot_wrench.iter().zip(slot_products.iter()) {
+        let slots = slot_products.iter().zip(slot_partner.iter());
+        for (w, (&n, &partner)) in slot_wrench.iter().zip(slots) {
             let (these, later) = rest.split_at(n as usize);
             rest = later;
+            if let Some(w2) = slot_wrench.get(partner as usize) {
+                // The same products for the next muscle, side by side (its arms are stored
+                // next to these).
+                let w = wrench_pair(w, w2);
+                for p in these {
+                    let d = dot_pair(&rm.entries[p.entry as usize], &w);
+                    let s = &mut stored[p.store as usize..p.store as usize + 2];
+                    s[0] += d[0];
+                    s[1] += d[1];
+                }
+                continue;
+            }
             // A local copy keeps the wrench in registers across the products.
             let w = *w;
             for p in these {
-                arm_value[p.column as usize] += rm.entries[p.entry as usize].dot(&w);
+                stored[p.store as usize] += rm.entries[p.entry as usize].dot(&w);
             }
         }
         for (per_term, &g) in moving_reduced.iter().zip(moving_generalized.iter()) {
-            for &(column, v) in per_term {
-                arm_value[column] += v * g;
+            for &(store, v) in per_term {
+                stored[store] += v * g;
             }
         }
-        // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order.
+        // l̇ = −Σ_r R_r[m, r] q̇_r, summed in column order, a band at a time. The band's zeros
+        // change no sum (x − 0·q̇ is x, and a sum that starts at +0 never becomes −0), so each
+        // speed has the bits of the sum over its own arms only.
         lengthening_speed.fill(0.0);
-        let stored = moment_arm_reduced.as_mut_slice();
-        for (c, &a) in arm_columns.iter().zip(arm_value.iter()) {
-            stored[c.store as usize] = a;
-            lengthening_speed[c.muscle as usize] -= a * qd[c.full as usize];
+        for band in arm_bands.iter() {
+            let qd_r = qd[band.full];
+            let column = &stored[band.reduced * nm..][band.rows.clone()];
+            for (l, &a) in lengthening_speed[band.rows.clone()].iter_mut().zip(column) {
+                *l -= a * qd_r;
+            }
         }
     }
     if full {
@@ -938,6 +1139,40 @@ fn path_points(
     if let Some((i, pi, fi)) = prev {
         force[i] = fi;
         add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+    }
+    total
+}
+
+/// [`path_points`] for a path whose points are all active: the same forces, wrenches and
+/// length to the bit, without tracking the last active point. A point's force is
+/// `(0 − u_in) + u_out` as there (an absent or degenerate segment's `u` is zero: adding or
+/// subtracting +0 changes no value that path_points forms, which is never −0).
+fn active_path(
+    points: &[PointModel],
+    ground: &[Vector3<f64>],
+    force: &mut [Vector3<f64>],
+    slots: &mut [SpatialForce],
+) -> f64 {
+    let mut total = 0.0;
+    let mut u_in = Vector3::zeros();
+    let n = ground.len().min(points.len()).min(force.len());
+    for k in 0..n {
+        let p = ground[k];
+        let mut u_out = Vector3::zeros();
+        if k + 1 < n {
+            let d = ground[k + 1] - p;
+            let len = d.norm();
+            total += len;
+            if len > 1e-12 {
+                u_out = d / len;
+            }
+        }
+        let mut f = Vector3::zeros();
+        f -= u_in;
+        f += u_out;
+        force[k] = f;
+        add_point_force(&mut slots[points[k].slot as usize], &p, &f);
+        u_in = u_out;
     }
     total
 }
