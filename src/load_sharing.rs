@@ -300,8 +300,8 @@ impl Problem {
                 }
             }
         }
-        for i in 0..n_muscle {
-            let (lo, hi) = (self.f_min[i], self.f_max[i]);
+        let bounds = self.f_min.as_slice().iter().zip(self.f_max.as_slice());
+        for (i, (&lo, &hi)) in bounds.enumerate() {
             if !(lo >= 0.0 && lo <= hi) {
                 return Err(LoadSharingError::Bounds {
                     muscle: i,
@@ -383,9 +383,13 @@ pub fn criterion_weights(
             }
         }
         Criterion::MinMaxEffort => {
-            for (i, wi) in w.iter_mut().enumerate() {
-                let range = problem.f_max[i] - problem.f_min[i];
-                *wi = 1.0 / floor(range, i).powi(2);
+            let bounds = problem
+                .f_min
+                .as_slice()
+                .iter()
+                .zip(problem.f_max.as_slice());
+            for (i, (wi, (&lo, &hi))) in w.iter_mut().zip(bounds).enumerate() {
+                *wi = 1.0 / floor(hi - lo, i).powi(2);
             }
         }
         Criterion::FatigueWeighted => {

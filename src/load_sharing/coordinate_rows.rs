@@ -95,9 +95,10 @@ impl CoordinateSharing {
                 // strided copy rather than an indexed, bounds-checked store per muscle).
                 p.moment_arms.row_mut(row).tr_copy_from(&arms.column(r));
             }
-            for (m, b) in bounds.iter().enumerate() {
-                p.f_min[m] = b.f_min;
-                p.f_max[m] = b.f_max;
+            let f_min = p.f_min.as_mut_slice().iter_mut();
+            for ((lo, hi), b) in f_min.zip(p.f_max.as_mut_slice()).zip(bounds) {
+                *lo = b.f_min;
+                *hi = b.f_max;
             }
         }
         // Warm-started: the fast solver recomputes its answer from the final active set, so a

@@ -177,7 +177,11 @@ impl FastSolver {
         for (inv, w) in self.inv_w.iter_mut().zip(&self.w) {
             *inv = 1.0 / w;
         }
-        let tau_norm = problem.tau.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+        let tau_norm = problem
+            .tau
+            .as_slice()
+            .iter()
+            .fold(0.0f64, |m, t| m.max(t.abs()));
         let tol = Tolerances {
             torque: s.tolerance * (1.0 + tau_norm),
             force: s.tolerance * self.force_ref,
@@ -211,9 +215,11 @@ impl FastSolver {
                 (it, None)
             }
         };
-        // Min–max solved for F' = F − F_min.
+        // Min–max solved for F' = F − F_min. (Slices, not nalgebra's strided iterators, which
+        // test an inner end per element.)
         let shift = t.is_some();
-        for ((f, &x), &lo) in out.force.iter_mut().zip(self.qp.force()).zip(f_min) {
+        let forces = out.force.as_mut_slice().iter_mut();
+        for ((f, &x), &lo) in forces.zip(self.qp.force()).zip(f_min) {
             *f = x + if shift { lo } else { 0.0 };
         }
         out.multiplier
@@ -275,6 +281,7 @@ impl FastSolver {
                 w: &self.w,
                 hi: &self.hi,
                 kappa,
+                with_effort: true,
             },
             &mut self.v,
         );
@@ -335,14 +342,13 @@ impl FastSolver {
                     w: &self.w,
                     hi: &self.hi,
                     kappa,
+                    with_effort: false,
                 },
                 &mut self.v,
             );
             if !self.qp.factor(&data) {
                 return None;
             }
-            self.y.copy_from_slice(self.qp.equality_residual());
-            self.qp.solve_factored(&mut self.y);
             self.z.copy_from_slice(&self.v);
             self.qp.solve_factored(&mut self.z);
             let h = h0 + dot(&self.v, &self.z);
@@ -355,6 +361,9 @@ impl FastSolver {
             if h.is_nan() || h <= 0.0 {
                 return None;
             }
+            // M⁻¹g only for a step: a converged point does not need it.
+            self.y.copy_from_slice(self.qp.equality_residual());
+            self.qp.solve_factored(&mut self.y);
             let dt = (dot(&self.v, &self.y) - slope) / h;
             let t_next = t + dt;
             if !(0.0..=1.0).contains(&t_next) {
@@ -419,6 +428,7 @@ impl FastSolver {
                                     w: &self.w,
                                     hi: &self.hi,
                                     kappa,
+                                    with_effort: false,
                                 },
                                 &mut self.v,
                             )
@@ -478,7 +488,8 @@ impl FastSolver {
             f_min,
             &mut self.tau_shift,
         );
-        for ((dr, &hi), &lo) in self.range.iter_mut().zip(problem.f_max.iter()).zip(f_min) {
+        let f_max = problem.f_max.as_slice();
+        for ((dr, &hi), &lo) in self.range.iter_mut().zip(f_max).zip(f_min) {
             *dr = hi - lo;
         }
         let mut lo = End {

@@ -80,7 +80,8 @@ pub(super) fn evaluate_dual(d: &BoxQpData, lambda: &[f64], out: DualOut) -> Dual
     )
 }
 
-/// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res, lower triangle, column-major.
+/// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res, lower triangle, column-major (the strict
+/// upper triangle is zeroed below 24 rows and left as it was at 24).
 pub(super) fn newton_matrix(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     match d.tau.len() {
         // The neck's rotations all independent: the banded sums in a local array.
@@ -196,15 +197,19 @@ fn newton_fixed<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
 }
 
 /// [`newton_dynamic`]'s sums, in the same order (the diagonal from 1/w_res, then the free
-/// muscles' bands), into a local N×N array: with the column also copied, the compiler knows
-/// that the short inner loops' stores cannot touch what they read, and drops its run-time
-/// overlap checks around each of them (a third of the instructions at N = 24).
+/// muscles' bands), straight into `m` as N columns of N: with the column also copied, the
+/// compiler knows that the short inner loops' stores cannot touch what they read, and drops its
+/// run-time overlap checks around each of them (a third of the instructions at N = 24). Only
+/// the lower triangle is written (the rest is never read); a local N×N array zeroed and copied
+/// out cost a 4.6 kB memset and 24 copies per matrix.
 fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     let (cols, _) = d.r.as_chunks::<N>();
-    // acc[k][j], j ≥ k: column k, row j (column-major, as `m`).
-    let mut acc = [[0.0f64; N]; N];
-    for (k, row) in acc.iter_mut().enumerate() {
-        row[k] = 1.0 / d.w_res;
+    let (out, _) = m.as_chunks_mut::<N>();
+    // acc[k][j], j ≥ k: column k, row j (column-major).
+    let acc: &mut [[f64; N]; N] = (&mut out[..N]).try_into().expect("N columns");
+    for (k, column) in acc.iter_mut().enumerate() {
+        column[k] = 1.0 / d.w_res;
+        column[k + 1..].fill(0.0);
     }
     let muscles = cols.iter().zip(state).zip(d.inv_w).zip(d.band);
     for (((col, s), &inv), &(a0, b0)) in muscles {
@@ -219,9 +224,6 @@ fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) 
                 *mj += a * cj;
             }
         }
-    }
-    for (out, column) in m.chunks_exact_mut(N).zip(&acc) {
-        out.copy_from_slice(column);
     }
 }
 
@@ -262,11 +264,13 @@ pub(crate) struct Capped<'a> {
     pub hi: &'a [f64],
     /// The marginal cost of effort 1/ε (1).
     pub kappa: f64,
+    /// Whether to find the largest effort too (one division per muscle; else 0 is returned).
+    pub with_effort: bool,
 }
 
 /// Over the capped muscles U of an answer (u = Rᵀλ, states, forces): φ'(t) = κ − Σ_U μᵢ ΔFᵢ
 /// (μᵢ = uᵢ − wᵢ·hiᵢ), h₀ = Σ_U wᵢ ΔFᵢ², v = Σ_U Rᵢ ΔFᵢ (into `v`), and the largest effort
-/// maxᵢ Fᵢ/ΔFᵢ. One pass; the sums run in muscle order.
+/// maxᵢ Fᵢ/ΔFᵢ if [`Capped::with_effort`]. One pass; the sums run in muscle order.
 pub(super) fn capped_terms(
     c: &Capped,
     u: &[f64],
@@ -307,7 +311,9 @@ fn capped_fixed<const N: usize>(
         if dr <= 0.0 {
             continue;
         }
-        effort = effort.max(f / dr);
+        if c.with_effort {
+            effort = effort.max(f / dr);
+        }
         let mu = ui - w * hi;
         if is_capped(s, f, hi, mu) {
             slope -= mu * dr;
@@ -336,7 +342,9 @@ fn capped_dynamic(
         if dr <= 0.0 {
             continue;
         }
-        effort = effort.max(force[i] / dr);
+        if c.with_effort {
+            effort = effort.max(force[i] / dr);
+        }
         let mu = u[i] - c.w[i] * c.hi[i];
         if is_capped(state[i], force[i], c.hi[i], mu) {
             slope -= mu * dr;
@@ -708,6 +716,14 @@ mod tests {
         }
     }
 
+    /// The lower triangle of an N_C × N_C column-major matrix, column by column.
+    fn lower(m: &[f64]) -> Vec<f64> {
+        m.chunks_exact(N_C)
+            .enumerate()
+            .flat_map(|(k, column)| column[k..].to_vec())
+            .collect()
+    }
+
     fn bits(x: &[f64]) -> Vec<u64> {
         x.iter().map(|v| v.to_bits()).collect()
     }
@@ -763,7 +779,7 @@ mod tests {
             // N_C = 24 takes the local-array form; the run-time-size one gives the same bits.
             let mut m_dynamic = vec![0.0; N_C * N_C];
             newton_dynamic(&mut m_dynamic, &d, &state);
-            assert_eq!(bits(&m), bits(&m_dynamic));
+            assert_eq!(bits(&lower(&m)), bits(&lower(&m_dynamic)));
             let mut rhs = vec![0.0; N_C];
             fixed_rhs(&d, &state, &force, &mut rhs);
             let mut rhs_dynamic = vec![0.0; N_C];
@@ -793,6 +809,7 @@ mod tests {
                 w: &p.w,
                 hi: &p.hi,
                 kappa: 1e3,
+                with_effort: true,
             };
             let (slope, curvature, effort) = capped_terms(&c, &u, &state, &force, &mut v_capped);
             let scalars = [v.dual, v.grad_norm, outside, slope, curvature, effort];
