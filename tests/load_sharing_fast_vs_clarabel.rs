@@ -144,6 +144,67 @@ fn a_warm_started_sequence_matches_clarabel_and_cold_starts_bit_for_bit() {
     }
 }
 
+/// Min–max at an interior effort level, one millisecond apart: the warm start's working set is
+/// usually still optimal, and the finish then runs from it without the joint Newton steps (a
+/// min–max solve of one box-QP iteration, which no other path gives). Warm and cold starts
+/// must agree bit for bit on every step, whichever path the warm one took, and the answers
+/// must agree with Clarabel's.
+#[test]
+fn interior_min_max_finishes_from_the_warm_working_set_bit_for_bit() {
+    let (base, f0) = neck_problem(6, Demand::Feasible, 7);
+    let s = settings(Criterion::MinMaxEffort);
+    let mut warm = FastSolver::new(6, &f0, s).unwrap();
+    let mut cold = FastSolver::new(6, &f0, s).unwrap();
+    let mut clarabel = ClarabelSolver::new(
+        6,
+        &f0,
+        Settings {
+            solver: SolverKind::Clarabel,
+            ..s
+        },
+    )
+    .unwrap();
+    let mut p = base.clone();
+    let (mut a, mut b, mut c) = (
+        Solution::new(6, 72),
+        Solution::new(6, 72),
+        Solution::new(6, 72),
+    );
+    let mut from_working_set = 0;
+    let steps = 600;
+    for k in 0..steps {
+        sequence_step(&base, k, &mut p);
+        warm.solve(&p, &mut a).unwrap();
+        cold.reset();
+        cold.solve(&p, &mut b).unwrap();
+        assert!(
+            a.effort > 0.0 && a.effort < 1.0,
+            "step {k}: t = {}",
+            a.effort
+        );
+        from_working_set += usize::from(a.iterations == 1);
+        for (x, y) in a.force.iter().zip(b.force.iter()) {
+            assert_eq!(
+                x.to_bits(),
+                y.to_bits(),
+                "step {k}: warm and cold forces differ"
+            );
+        }
+        for (x, y) in a.reserve.iter().zip(b.reserve.iter()) {
+            assert_eq!(x.to_bits(), y.to_bits(), "step {k}: reserves differ");
+        }
+        assert_eq!(a.effort.to_bits(), b.effort.to_bits(), "step {k}");
+        if k % 50 == 0 {
+            clarabel.solve(&p, &mut c).unwrap();
+            assert_agree(&compare(&p, &f0, s, &a, &c), &format!("step {k}"));
+        }
+    }
+    assert!(
+        from_working_set > steps / 2,
+        "only {from_working_set} of {steps} warm solves finished from the working set"
+    );
+}
+
 /// The saturated regime: the torques exceed what the muscles can give, the reserves carry the
 /// rest and min–max sits at t = 1 step after step — where the warm start checks the previous
 /// working set first and skips the joint Newton step on (λ, t). Warm and cold starts must still

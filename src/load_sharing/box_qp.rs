@@ -219,10 +219,7 @@ impl BoxQp {
     /// [`Self::canonical`]'s, a function of the problem and the final working set alone — not of
     /// the path that found it — so warm and cold starts give bit-identical results.
     pub(crate) fn polish(&mut self, d: &BoxQpData, tol: &Tolerances) -> Result<u32, BoxQpFailure> {
-        self.polished = false;
-        if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
-            self.warm = true;
-            self.polished = true;
+        if self.polish_if_optimal(d, tol) {
             return Ok(1);
         }
         let it = self
@@ -239,6 +236,35 @@ impl BoxQp {
         }
         self.warm = true;
         Ok(it)
+    }
+
+    /// [`Self::polish`]'s first branch alone: the answer [`Self::canonical`] computes from the
+    /// current working set, kept (true) if its multipliers agree. On false the working set is
+    /// not optimal and the answer is not one; λ is then [`Self::canonical`]'s, not the warm one.
+    pub(crate) fn polish_if_optimal(&mut self, d: &BoxQpData, tol: &Tolerances) -> bool {
+        self.polished = false;
+        if self.canonical(d, tol.force) && self.multipliers_agree(d, tol.force) {
+            self.warm = true;
+            self.polished = true;
+            return true;
+        }
+        false
+    }
+
+    /// Whether `state` and `lambda` hold a previous solve's answer.
+    pub(crate) fn is_warm(&self) -> bool {
+        self.warm
+    }
+
+    /// Puts back the λ a solve starts from (after a failed [`Self::polish_if_optimal`]).
+    pub(crate) fn set_lambda(&mut self, lambda: &[f64]) {
+        self.lambda.copy_from_slice(lambda);
+    }
+
+    /// The min–max terms of the working set's upper-bound forces, see
+    /// [`kernels::upper_terms`]: h₀, v into `v`.
+    pub(crate) fn upper_terms(&self, c: &Capped, v: &mut [f64]) -> f64 {
+        kernels::upper_terms(c, &self.state, v)
     }
 
     /// Evaluates the dual at λ + `step` (no step if None) and makes that point the answer:

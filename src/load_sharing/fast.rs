@@ -75,6 +75,8 @@ pub struct FastSolver {
     z: Vec<f64>,
     /// δλ of a joint Newton step.
     step: Vec<f64>,
+    /// The warm λ, kept while the warm working set is tried.
+    lambda_start: Vec<f64>,
     /// A working set, to see whether the finish changed it.
     snapshot: Vec<Bound>,
     /// Effort level of the last min–max solve (warm start), and whether it was interior.
@@ -146,6 +148,7 @@ impl FastSolver {
             y: vec![0.0; n_coord],
             z: vec![0.0; n_coord],
             step: vec![0.0; n_coord],
+            lambda_start: vec![0.0; n_coord],
             snapshot: vec![Bound::Free; n_m],
             t_last: None,
             t_evaluated: None,
@@ -386,10 +389,101 @@ impl FastSolver {
     ) -> Result<(u32, f64), LoadSharingError> {
         self.t_evaluated = None;
         self.capped_memo = None;
+        let f_min = problem.f_min.as_slice();
+        shifted_torque(
+            problem.moment_arms.as_slice(),
+            problem.tau.as_slice(),
+            f_min,
+            &mut self.tau_shift,
+        );
+        let f_max = problem.f_max.as_slice();
+        for ((dr, &hi), &lo) in self.range.iter_mut().zip(f_max).zip(f_min) {
+            *dr = hi - lo;
+        }
+        if let Some((_, Level::Interior)) = self.t_last
+            && let Some(t) = self.finish_from_working_set(problem, tol)
+        {
+            self.t_last = Some((t, Level::Interior));
+            return Ok((1, t));
+        }
         let (it, t, level) = self.search_min_max(problem, tol)?;
         let (more, t) = self.finish_min_max(problem, tol, t, level)?;
         self.t_last = Some((t, level));
         Ok((it + more, t))
+    }
+
+    /// The finish of [`Self::finish_min_max`] straight from the warm working set (the last
+    /// solve's), without the joint Newton steps, when that set is still optimal: U its forces at
+    /// the upper bound, t from the working set, the box QP's canonical answer at t, and then
+    /// the checks that this answer is optimal — every force inside its box, the fixed forces'
+    /// multipliers agreeing, φ'(t) within the joint Newton steps' tolerance, and the answer's
+    /// own capped set U (the one [`Self::finish_min_max`] takes) giving v and h₀ to the bit.
+    /// The answer is then a function of the problem and the working set alone, the one
+    /// [`Self::finish_min_max`] computes from that working set (on which the joint Newton steps
+    /// also end when it is optimal): warm and cold starts still agree bit for bit. Otherwise
+    /// the warm λ is put back and None returned, for the search as before.
+    fn finish_from_working_set(&mut self, problem: &Problem, tol: &Tolerances) -> Option<f64> {
+        if !self.qp.is_warm() {
+            return None;
+        }
+        let kappa = 1.0 / self.settings.min_max_regularization;
+        self.lambda_start.copy_from_slice(self.qp.lambda());
+        // Field by field, as `min_max_data!`, so that `v` and `y` stay free to borrow mutably.
+        macro_rules! capped {
+            () => {
+                Capped {
+                    r: problem.moment_arms.as_slice(),
+                    band: &self.band,
+                    range: &self.range,
+                    w: &self.w,
+                    hi: &self.hi,
+                    kappa,
+                    with_effort: false,
+                }
+            };
+        }
+        let h0 = self.qp.upper_terms(&capped!(), &mut self.v);
+        let t = 'finish: {
+            if !(h0 > 0.0) {
+                break 'finish None;
+            }
+            let data = min_max_data!(self, problem);
+            if !self.qp.factor(&data) {
+                break 'finish None;
+            }
+            // The expressions of `finish_min_max`, so that t has the same bits.
+            self.y.copy_from_slice(&self.tau_shift);
+            self.qp.solve_factored(&mut self.y);
+            self.z.copy_from_slice(&self.v);
+            self.qp.solve_factored(&mut self.z);
+            let h = dot(&self.v, &self.z) + h0;
+            let t = (dot(&self.v, &self.y) - kappa) / h;
+            if !(t > 0.0 && t < 1.0) {
+                break 'finish None;
+            }
+            for (hi, m) in self.hi.iter_mut().zip(&self.range) {
+                *hi = t * m;
+            }
+            self.snapshot.copy_from_slice(self.qp.state());
+            let data = min_max_data!(self, problem);
+            if !self.qp.polish_if_optimal(&data, tol) || self.snapshot != self.qp.state() {
+                break 'finish None;
+            }
+            // `y` is free again: the answer's own capped terms.
+            let (slope, h0_answer, _) = self.qp.capped_terms(&capped!(), &mut self.y);
+            let slope_tol = (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * h);
+            let same_u = h0_answer.to_bits() == h0.to_bits()
+                && self
+                    .y
+                    .iter()
+                    .zip(&self.v)
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+            (same_u && slope.abs() <= slope_tol).then_some(t)
+        };
+        if t.is_none() {
+            self.qp.set_lambda(&self.lambda_start);
+        }
+        t
     }
 
     /// Recomputes t and the forces from the final working set alone, so that the answer does not
@@ -481,17 +575,6 @@ impl FastSolver {
         problem: &Problem,
         tol: &Tolerances,
     ) -> Result<(u32, f64, Level), LoadSharingError> {
-        let f_min = problem.f_min.as_slice();
-        shifted_torque(
-            problem.moment_arms.as_slice(),
-            problem.tau.as_slice(),
-            f_min,
-            &mut self.tau_shift,
-        );
-        let f_max = problem.f_max.as_slice();
-        for ((dr, &hi), &lo) in self.range.iter_mut().zip(f_max).zip(f_min) {
-            *dr = hi - lo;
-        }
         let mut lo = End {
             t: 0.0,
             slope: None,

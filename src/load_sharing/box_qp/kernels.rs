@@ -358,6 +358,50 @@ fn capped_dynamic(
     (slope, curvature, effort)
 }
 
+/// [`capped_terms`]' h₀ = Σ_U wᵢ ΔFᵢ² and v = Σ_U Rᵢ ΔFᵢ (into `v`) for U the forces that
+/// `state` holds at their upper bound (with ΔFᵢ > 0), in muscle order and over each muscle's
+/// band: when U is the set [`capped_terms`] finds, the same bits (a skipped term is an exact
+/// zero). A function of the working set alone, for the finish from a warm working set.
+pub(super) fn upper_terms(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    by_size!(v.len(), upper_fixed, upper_dynamic, (c, state, v))
+}
+
+fn upper_fixed<const N: usize>(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    let (cols, _) = c.r.as_chunks::<N>();
+    let mut curvature = 0.0;
+    let mut acc = [0.0f64; N];
+    let muscles = cols.iter().zip(state).zip(c.range.iter().zip(c.w));
+    for ((col, &s), (&dr, &w)) in muscles {
+        if s != Bound::Upper || dr <= 0.0 {
+            continue;
+        }
+        curvature += w * dr * dr;
+        for j in 0..N {
+            acc[j] += col[j] * dr;
+        }
+    }
+    v.copy_from_slice(&acc);
+    curvature
+}
+
+fn upper_dynamic(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    let n_c = v.len();
+    let mut curvature = 0.0;
+    v.fill(0.0);
+    for (i, (col, &s)) in c.r.chunks_exact(n_c).zip(state).enumerate() {
+        let dr = c.range[i];
+        if s != Bound::Upper || dr <= 0.0 {
+            continue;
+        }
+        curvature += c.w[i] * dr * dr;
+        let (a, b) = c.band[i];
+        for (vj, a) in v[a as usize..].iter_mut().zip(&col[a as usize..b as usize]) {
+            *vj += a * dr;
+        }
+    }
+    curvature
+}
+
 /// `out` = τ − Σᵢ Rᵢ·F_minᵢ, subtracting muscle by muscle in order and skipping F_minᵢ = 0: the
 /// torque left to the shifted forces F − F_min of the min–max problem (N·m).
 pub(crate) fn shifted_torque(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
@@ -754,6 +798,60 @@ mod tests {
         shifted_torque(&p.r, &p.tau, &f_min, &mut fixed);
         shifted_dynamic(&p.r, &p.tau, &f_min, &mut dynamic);
         assert_eq!(bits(&fixed), bits(&dynamic));
+    }
+
+    /// The working set's upper-bound terms are the capped terms' v and h₀ to the bit when the
+    /// capped muscles are exactly those the working set holds at the upper bound, at 24 rows
+    /// (run-time size, banded) and at 6 (unrolled).
+    #[test]
+    fn upper_terms_match_the_capped_terms_on_the_same_set() {
+        let p = banded_problem();
+        for n in [N_C, 6] {
+            // The first n rows of every column (a column zero there is fine: it adds zeros).
+            let r: Vec<f64> =
+                p.r.chunks_exact(N_C)
+                    .flat_map(|c| c[..n].to_vec())
+                    .collect();
+            let mut band = vec![(0, n as u32); N_M];
+            if n > UNROLLED_ROWS {
+                nonzero_bands(&r, n, &mut band);
+            }
+            let range: Vec<f64> = p.hi.iter().zip(&p.lo).map(|(h, l)| h - l).collect();
+            let c = Capped {
+                r: &r,
+                band: &band,
+                range: &range,
+                w: &p.w,
+                hi: &p.hi,
+                kappa: 1e3,
+                with_effort: false,
+            };
+            // Every third muscle at its cap with the gradient pushing up (u > w·hi), the
+            // others free or at the lower bound.
+            let state: Vec<Bound> = (0..N_M)
+                .map(|i| match i % 3 {
+                    0 => Bound::Upper,
+                    1 => Bound::Free,
+                    _ => Bound::Lower,
+                })
+                .collect();
+            let force: Vec<f64> = (0..N_M)
+                .map(|i| {
+                    if state[i] == Bound::Upper {
+                        p.hi[i]
+                    } else {
+                        p.lo[i]
+                    }
+                })
+                .collect();
+            let u: Vec<f64> = (0..N_M).map(|i| 2.0 * p.w[i] * p.hi[i] + 1.0).collect();
+            let (mut v_capped, mut v_upper) = (vec![0.0; n], vec![0.0; n]);
+            let (_, h0_capped, _) = capped_terms(&c, &u, &state, &force, &mut v_capped);
+            let h0_upper = upper_terms(&c, &state, &mut v_upper);
+            assert!(h0_capped > 0.0 && v_capped.iter().any(|&x| x != 0.0));
+            assert_eq!(h0_upper.to_bits(), h0_capped.to_bits(), "n = {n}");
+            assert_eq!(bits(&v_upper), bits(&v_capped), "n = {n}");
+        }
     }
 
     /// Every run-time-size kernel gives the same bits over the bands as over whole columns.
