@@ -80,7 +80,8 @@ pub(super) fn evaluate_dual(d: &BoxQpData, lambda: &[f64], out: DualOut) -> Dual
     )
 }
 
-/// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res, lower triangle, column-major.
+/// M = Σ_{state = Free} Rᵢ Rᵢᵀ / wᵢ + I / w_res, lower triangle, column-major (the strict
+/// upper triangle is zeroed below 24 rows and left as it was at 24).
 pub(super) fn newton_matrix(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     match d.tau.len() {
         // The neck's rotations all independent: the banded sums in a local array.
@@ -196,15 +197,19 @@ fn newton_fixed<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
 }
 
 /// [`newton_dynamic`]'s sums, in the same order (the diagonal from 1/w_res, then the free
-/// muscles' bands), into a local N×N array: with the column also copied, the compiler knows
-/// that the short inner loops' stores cannot touch what they read, and drops its run-time
-/// overlap checks around each of them (a third of the instructions at N = 24).
+/// muscles' bands), straight into `m` as N columns of N: with the column also copied, the
+/// compiler knows that the short inner loops' stores cannot touch what they read, and drops its
+/// run-time overlap checks around each of them (a third of the instructions at N = 24). Only
+/// the lower triangle is written (the rest is never read); a local N×N array zeroed and copied
+/// out cost a 4.6 kB memset and 24 copies per matrix.
 fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) {
     let (cols, _) = d.r.as_chunks::<N>();
-    // acc[k][j], j ≥ k: column k, row j (column-major, as `m`).
-    let mut acc = [[0.0f64; N]; N];
-    for (k, row) in acc.iter_mut().enumerate() {
-        row[k] = 1.0 / d.w_res;
+    let (out, _) = m.as_chunks_mut::<N>();
+    // acc[k][j], j ≥ k: column k, row j (column-major).
+    let acc: &mut [[f64; N]; N] = (&mut out[..N]).try_into().expect("N columns");
+    for (k, column) in acc.iter_mut().enumerate() {
+        column[k] = 1.0 / d.w_res;
+        column[k + 1..].fill(0.0);
     }
     let muscles = cols.iter().zip(state).zip(d.inv_w).zip(d.band);
     for (((col, s), &inv), &(a0, b0)) in muscles {
@@ -219,9 +224,6 @@ fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) 
                 *mj += a * cj;
             }
         }
-    }
-    for (out, column) in m.chunks_exact_mut(N).zip(&acc) {
-        out.copy_from_slice(column);
     }
 }
 
@@ -262,11 +264,13 @@ pub(crate) struct Capped<'a> {
     pub hi: &'a [f64],
     /// The marginal cost of effort 1/ε (1).
     pub kappa: f64,
+    /// Whether to find the largest effort too (one division per muscle; else 0 is returned).
+    pub with_effort: bool,
 }
 
 /// Over the capped muscles U of an answer (u = Rᵀλ, states, forces): φ'(t) = κ − Σ_U μᵢ ΔFᵢ
 /// (μᵢ = uᵢ − wᵢ·hiᵢ), h₀ = Σ_U wᵢ ΔFᵢ², v = Σ_U Rᵢ ΔFᵢ (into `v`), and the largest effort
-/// maxᵢ Fᵢ/ΔFᵢ. One pass; the sums run in muscle order.
+/// maxᵢ Fᵢ/ΔFᵢ if [`Capped::with_effort`]. One pass; the sums run in muscle order.
 pub(super) fn capped_terms(
     c: &Capped,
     u: &[f64],
@@ -307,7 +311,9 @@ fn capped_fixed<const N: usize>(
         if dr <= 0.0 {
             continue;
         }
-        effort = effort.max(f / dr);
+        if c.with_effort {
+            effort = effort.max(f / dr);
+        }
         let mu = ui - w * hi;
         if is_capped(s, f, hi, mu) {
             slope -= mu * dr;
@@ -336,7 +342,9 @@ fn capped_dynamic(
         if dr <= 0.0 {
             continue;
         }
-        effort = effort.max(force[i] / dr);
+        if c.with_effort {
+            effort = effort.max(force[i] / dr);
+        }
         let mu = u[i] - c.w[i] * c.hi[i];
         if is_capped(state[i], force[i], c.hi[i], mu) {
             slope -= mu * dr;
@@ -348,6 +356,50 @@ fn capped_dynamic(
         }
     }
     (slope, curvature, effort)
+}
+
+/// [`capped_terms`]' h₀ = Σ_U wᵢ ΔFᵢ² and v = Σ_U Rᵢ ΔFᵢ (into `v`) for U the forces that
+/// `state` holds at their upper bound (with ΔFᵢ > 0), in muscle order and over each muscle's
+/// band: when U is the set [`capped_terms`] finds, the same bits (a skipped term is an exact
+/// zero). A function of the working set alone, for the finish from a warm working set.
+pub(super) fn upper_terms(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    by_size!(v.len(), upper_fixed, upper_dynamic, (c, state, v))
+}
+
+fn upper_fixed<const N: usize>(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    let (cols, _) = c.r.as_chunks::<N>();
+    let mut curvature = 0.0;
+    let mut acc = [0.0f64; N];
+    let muscles = cols.iter().zip(state).zip(c.range.iter().zip(c.w));
+    for ((col, &s), (&dr, &w)) in muscles {
+        if s != Bound::Upper || dr <= 0.0 {
+            continue;
+        }
+        curvature += w * dr * dr;
+        for j in 0..N {
+            acc[j] += col[j] * dr;
+        }
+    }
+    v.copy_from_slice(&acc);
+    curvature
+}
+
+fn upper_dynamic(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
+    let n_c = v.len();
+    let mut curvature = 0.0;
+    v.fill(0.0);
+    for (i, (col, &s)) in c.r.chunks_exact(n_c).zip(state).enumerate() {
+        let dr = c.range[i];
+        if s != Bound::Upper || dr <= 0.0 {
+            continue;
+        }
+        curvature += c.w[i] * dr * dr;
+        let (a, b) = c.band[i];
+        for (vj, a) in v[a as usize..].iter_mut().zip(&col[a as usize..b as usize]) {
+            *vj += a * dr;
+        }
+    }
+    curvature
 }
 
 /// `out` = τ − Σᵢ Rᵢ·F_minᵢ, subtracting muscle by muscle in order and skipping F_minᵢ = 0: the
@@ -708,6 +760,14 @@ mod tests {
         }
     }
 
+    /// The lower triangle of an N_C × N_C column-major matrix, column by column.
+    fn lower(m: &[f64]) -> Vec<f64> {
+        m.chunks_exact(N_C)
+            .enumerate()
+            .flat_map(|(k, column)| column[k..].to_vec())
+            .collect()
+    }
+
     fn bits(x: &[f64]) -> Vec<u64> {
         x.iter().map(|v| v.to_bits()).collect()
     }
@@ -740,6 +800,60 @@ mod tests {
         assert_eq!(bits(&fixed), bits(&dynamic));
     }
 
+    /// The working set's upper-bound terms are the capped terms' v and h₀ to the bit when the
+    /// capped muscles are exactly those the working set holds at the upper bound, at 24 rows
+    /// (run-time size, banded) and at 6 (unrolled).
+    #[test]
+    fn upper_terms_match_the_capped_terms_on_the_same_set() {
+        let p = banded_problem();
+        for n in [N_C, 6] {
+            // The first n rows of every column (a column zero there is fine: it adds zeros).
+            let r: Vec<f64> =
+                p.r.chunks_exact(N_C)
+                    .flat_map(|c| c[..n].to_vec())
+                    .collect();
+            let mut band = vec![(0, n as u32); N_M];
+            if n > UNROLLED_ROWS {
+                nonzero_bands(&r, n, &mut band);
+            }
+            let range: Vec<f64> = p.hi.iter().zip(&p.lo).map(|(h, l)| h - l).collect();
+            let c = Capped {
+                r: &r,
+                band: &band,
+                range: &range,
+                w: &p.w,
+                hi: &p.hi,
+                kappa: 1e3,
+                with_effort: false,
+            };
+            // Every third muscle at its cap with the gradient pushing up (u > w·hi), the
+            // others free or at the lower bound.
+            let state: Vec<Bound> = (0..N_M)
+                .map(|i| match i % 3 {
+                    0 => Bound::Upper,
+                    1 => Bound::Free,
+                    _ => Bound::Lower,
+                })
+                .collect();
+            let force: Vec<f64> = (0..N_M)
+                .map(|i| {
+                    if state[i] == Bound::Upper {
+                        p.hi[i]
+                    } else {
+                        p.lo[i]
+                    }
+                })
+                .collect();
+            let u: Vec<f64> = (0..N_M).map(|i| 2.0 * p.w[i] * p.hi[i] + 1.0).collect();
+            let (mut v_capped, mut v_upper) = (vec![0.0; n], vec![0.0; n]);
+            let (_, h0_capped, _) = capped_terms(&c, &u, &state, &force, &mut v_capped);
+            let h0_upper = upper_terms(&c, &state, &mut v_upper);
+            assert!(h0_capped > 0.0 && v_capped.iter().any(|&x| x != 0.0));
+            assert_eq!(h0_upper.to_bits(), h0_capped.to_bits(), "n = {n}");
+            assert_eq!(bits(&v_upper), bits(&v_capped), "n = {n}");
+        }
+    }
+
     /// Every run-time-size kernel gives the same bits over the bands as over whole columns.
     #[test]
     fn banded_kernels_match_whole_columns_bit_for_bit() {
@@ -763,7 +877,7 @@ mod tests {
             // N_C = 24 takes the local-array form; the run-time-size one gives the same bits.
             let mut m_dynamic = vec![0.0; N_C * N_C];
             newton_dynamic(&mut m_dynamic, &d, &state);
-            assert_eq!(bits(&m), bits(&m_dynamic));
+            assert_eq!(bits(&lower(&m)), bits(&lower(&m_dynamic)));
             let mut rhs = vec![0.0; N_C];
             fixed_rhs(&d, &state, &force, &mut rhs);
             let mut rhs_dynamic = vec![0.0; N_C];
@@ -793,6 +907,7 @@ mod tests {
                 w: &p.w,
                 hi: &p.hi,
                 kappa: 1e3,
+                with_effort: true,
             };
             let (slope, curvature, effort) = capped_terms(&c, &u, &state, &force, &mut v_capped);
             let scalars = [v.dual, v.grad_norm, outside, slope, curvature, effort];
