@@ -2,8 +2,8 @@
 //! agreement of the exact step with many small RK4 steps.
 
 use aviator_neck::fatigue::{
-    FatigueModel, FibreSplit, FixedStepFatigue, Integrator, Liu, MuscleFatigue, RestRule, ThreeCc,
-    ThreeCcr, ZhouZa,
+    Compartments, FatigueModel, FibreSplit, FixedStepFatigue, Integrator, Liu, MuscleFatigue,
+    RestRule, ThreeCc, ThreeCcr, ZhouZa,
 };
 use proptest::prelude::*;
 
@@ -84,6 +84,52 @@ fn uses_ma_ge_tl(m: &FatigueModel) -> bool {
         FatigueModel::FibreSplit(s) => rule(&s.group_a) || rule(&s.group_b),
         _ => false,
     }
+}
+
+fn bits(s: &MuscleFatigue) -> [u64; MuscleFatigue::N_VALUES] {
+    let mut v = [0.0; MuscleFatigue::N_VALUES];
+    s.write_values(&mut v).unwrap();
+    v.map(f64::to_bits)
+}
+
+/// Compartments with MA + MR = TL − `offset` (MF = 1 − TL + offset, inside [0, 1]) and MA the
+/// share `ma_share` of what is left: on the tracking/exhausted boundary, or just off it.
+fn on_boundary(tl: f64, offset: f64, ma_share: f64) -> Compartments {
+    let mf = ((1.0 - tl) + offset).clamp(0.0, 1.0);
+    let ma = ma_share * (1.0 - mf).min(tl);
+    Compartments::from_values(ma, ((1.0 - mf) - ma).max(0.0), mf).unwrap()
+}
+
+/// The plain exact step, and [`FixedStepFatigue::step_values`] on the values of the same
+/// muscle, `n` steps from `start` under targets `tl + k·drift` (clamped to [0, 1]); every
+/// step's values and outputs must be the same bits.
+fn fixed_values_follow_plain(
+    m: &FatigueModel,
+    h: f64,
+    start: MuscleFatigue,
+    tl: f64,
+    drift: f64,
+    n: usize,
+) -> Result<(), TestCaseError> {
+    let fixed = FixedStepFatigue::new(*m, h).unwrap();
+    let mut plain = start;
+    let mut values = [0.0; MuscleFatigue::N_VALUES];
+    start.write_values(&mut values).unwrap();
+    for k in 0..n {
+        let target = (tl + k as f64 * drift).clamp(0.0, 1.0);
+        plain.step(m, target, h).unwrap();
+        let (active, fatigued) = fixed.step_values(&mut values, target).unwrap();
+        prop_assert_eq!(values.map(f64::to_bits), bits(&plain), "step {}", k);
+        prop_assert_eq!(active.to_bits(), plain.active().to_bits());
+        prop_assert_eq!(fatigued.to_bits(), plain.fatigued().to_bits());
+        let mut back = MuscleFatigue::rested(m);
+        back.read_trusted_values(&values);
+        prop_assert_eq!(
+            fixed.capacity_of_values(&values).to_bits(),
+            back.capacity().to_bits()
+        );
+    }
+    Ok(())
 }
 
 fn check(s: &MuscleFatigue) -> Result<(), TestCaseError> {
@@ -184,6 +230,50 @@ proptest! {
                 tabled.step_fixed(&fixed, tl).unwrap();
                 prop_assert_eq!(plain, tabled);
             }
+        }
+    }
+
+    #[test]
+    fn fixed_step_values_give_the_plain_exact_step_bit_for_bit(
+        m in model(),
+        h in prop_oneof![Just(1e-3), 1e-4..0.5f64],
+        prof in prop::collection::vec((prop_oneof![Just(0.0), Just(1.0), 0.0..=1.0f64], 1usize..400), 1..12),
+    ) {
+        // The simulator's per-muscle step on its state values, through every regime.
+        let mut start = MuscleFatigue::rested(&m);
+        for (tl, n) in prof {
+            fixed_values_follow_plain(&m, h, start, tl, 0.0, n)?;
+            for _ in 0..n {
+                start.step(&m, tl, h).unwrap();
+            }
+        }
+    }
+
+    #[test]
+    fn fixed_step_on_the_exhaustion_boundary_gives_the_plain_exact_step_bit_for_bit(
+        m in model(),
+        h in prop_oneof![Just(1e-3), 1e-4..0.05f64],
+        tl in prop_oneof![Just(1.0), 0.0..=1.0f64],
+        offset in prop_oneof![Just(0.0), -4e-15..4e-15f64, -1e-6..1e-6f64],
+        ma_share in prop_oneof![Just(0.0), Just(1.0), 0.0..=1.0f64],
+        drift in prop_oneof![Just(0.0), -1e-5..1e-5f64],
+        n in 1usize..200,
+    ) {
+        // A muscle sliding along MA + MR = TL: it starts on the boundary (to round-off) or just
+        // off it, on either side, under a target held or drifting a little, as the simulator's
+        // saturated muscles do; the fast paths' switch at t = 0 and their exhausted steps must
+        // be those of the piece loop.
+        let c = on_boundary(tl, offset, ma_share);
+        let start = MuscleFatigue::from_groups(&m, c, c);
+        fixed_values_follow_plain(&m, h, start, tl, drift, n)?;
+        let mut plain = start;
+        let mut tabled = start;
+        let fixed = FixedStepFatigue::new(m, h).unwrap();
+        for k in 0..n {
+            let target = (tl + k as f64 * drift).clamp(0.0, 1.0);
+            plain.step(&m, target, h).unwrap();
+            tabled.step_fixed(&fixed, target).unwrap();
+            prop_assert_eq!(bits(&plain), bits(&tabled), "step {}", k);
         }
     }
 

@@ -9,6 +9,7 @@
 use super::compartments::Compartments;
 use super::error::{FatigueError, check_range};
 use super::exact_step::{XiaFixedStep, step_xia_fixed};
+use super::fibre::FibreSplit;
 use super::model::FatigueModel;
 use super::muscle::{MAX_STEP, MuscleFatigue};
 
@@ -18,11 +19,20 @@ use super::muscle::{MAX_STEP, MuscleFatigue};
 pub struct FixedStepFatigue {
     model: FatigueModel,
     step: f64,
-    /// The table of the whole muscle's law, or of fibre group A's.
-    group_a: Option<XiaFixedStep>,
-    /// The table of fibre group B's law. Neither table exists for the models without one (no
-    /// fatigue, Liu's), which go through [`MuscleFatigue::step`].
-    group_b: Option<XiaFixedStep>,
+    tables: Tables,
+    /// φ of the model ([`FatigueModel::fraction_a`]) (1).
+    fraction_a: f64,
+}
+
+/// The propagator tables of a model, chosen once so that a step dispatches on one tag.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Tables {
+    /// No table (no fatigue, Liu's model): steps go through [`MuscleFatigue::step`].
+    None,
+    /// The whole muscle's law (3CC, 3CCr, Zhou Z-A); group B stays as it is.
+    Whole(XiaFixedStep),
+    /// A fibre split: the split and the tables of groups A and B.
+    Split(FibreSplit, XiaFixedStep, XiaFixedStep),
 }
 
 impl FixedStepFatigue {
@@ -30,19 +40,21 @@ impl FixedStepFatigue {
     pub fn new(model: FatigueModel, step: f64) -> Result<Self, FatigueError> {
         model.validate()?;
         check_range("dt", step, f64::MIN_POSITIVE, MAX_STEP, " s")?;
-        let table = |law| Some(XiaFixedStep::new(law, step));
-        let (group_a, group_b) = match &model {
-            FatigueModel::ThreeCc(p) => (table(p.law()), None),
-            FatigueModel::ThreeCcr(p) => (table(p.law()), None),
-            FatigueModel::Zhou(p) => (table(p.law()), None),
-            FatigueModel::FibreSplit(s) => (table(s.group_a.law()), table(s.group_b.law())),
-            FatigueModel::None | FatigueModel::Liu(_) => (None, None),
+        let table = |law| XiaFixedStep::new(law, step);
+        let tables = match &model {
+            FatigueModel::ThreeCc(p) => Tables::Whole(table(p.law())),
+            FatigueModel::ThreeCcr(p) => Tables::Whole(table(p.law())),
+            FatigueModel::Zhou(p) => Tables::Whole(table(p.law())),
+            FatigueModel::FibreSplit(s) => {
+                Tables::Split(*s, table(s.group_a.law()), table(s.group_b.law()))
+            }
+            FatigueModel::None | FatigueModel::Liu(_) => Tables::None,
         };
         Ok(FixedStepFatigue {
             model,
             step,
-            group_a,
-            group_b,
+            tables,
+            fraction_a: model.fraction_a(),
         })
     }
 
@@ -57,6 +69,84 @@ impl FixedStepFatigue {
     }
 }
 
+impl FixedStepFatigue {
+    /// One muscle's step over this step length with `target` (1) held, on its values in the
+    /// simulator's state ([`MuscleFatigue::write_values`] order, written by this library or
+    /// checked by [`MuscleFatigue::read_values`]), in place. Returns the muscle's active and
+    /// fatigued fractions after the step ([`MuscleFatigue::active`],
+    /// [`MuscleFatigue::fatigued`]). The same numbers as reading the values with
+    /// [`MuscleFatigue::read_trusted_values`], [`MuscleFatigue::step_fixed`] and writing them
+    /// back, without building the muscle.
+    #[inline]
+    pub fn step_values(
+        &self,
+        values: &mut [f64; MuscleFatigue::N_VALUES],
+        target: f64,
+    ) -> Result<(f64, f64), FatigueError> {
+        check_target(target)?;
+        let a = Compartments::from_trusted_values(values[0], values[1], values[2]);
+        let b = Compartments::from_trusted_values(values[3], values[4], values[5]);
+        let (a, b) = match self.step_groups(a, b, target) {
+            Some(ab) => ab,
+            None => {
+                let mut m = MuscleFatigue::from_groups(&self.model, a, b);
+                m.step(&self.model, target, self.step)?;
+                (m.group_a(), m.group_b())
+            }
+        };
+        let [a0, a1, a2] = a.values();
+        let [b0, b1, b2] = b.values();
+        *values = [a0, a1, a2, b0, b1, b2];
+        let m = MuscleFatigue::from_groups(&self.model, a, b);
+        Ok((m.active(), m.fatigued()))
+    }
+
+    /// [`MuscleFatigue::capacity`] of the muscle whose state values are `values` (as for
+    /// [`FixedStepFatigue::step_values`]) (1).
+    #[inline]
+    pub fn capacity_of_values(&self, values: &[f64; MuscleFatigue::N_VALUES]) -> f64 {
+        let a = Compartments::from_trusted_values(values[0], values[1], values[2]);
+        if self.fraction_a >= 1.0 {
+            // Group B does not enter the capacity then.
+            return a.capacity();
+        }
+        let b = Compartments::from_trusted_values(values[3], values[4], values[5]);
+        MuscleFatigue::from_groups(&self.model, a, b).capacity()
+    }
+
+    /// Both groups stepped through the tables, or `None` for a model without them.
+    #[inline]
+    fn step_groups(
+        &self,
+        a: Compartments,
+        b: Compartments,
+        target: f64,
+    ) -> Option<(Compartments, Compartments)> {
+        match &self.tables {
+            Tables::Whole(t) => Some((step_xia_fixed(t, a, target), b)),
+            Tables::Split(split, ta, tb) => {
+                let (target_a, target_b) = split.targets(target, a.capacity());
+                Some((
+                    step_xia_fixed(ta, a, target_a),
+                    step_xia_fixed(tb, b, target_b),
+                ))
+            }
+            Tables::None => None,
+        }
+    }
+}
+
+/// The check of [`MuscleFatigue::step`] on the target, with the test written so that the
+/// accepted case costs two comparisons.
+#[inline]
+fn check_target(target: f64) -> Result<(), FatigueError> {
+    if (0.0..=1.0).contains(&target) {
+        Ok(())
+    } else {
+        check_range("target", target, 0.0, 1.0, "")
+    }
+}
+
 impl MuscleFatigue {
     /// [`MuscleFatigue::step`] with `fixed`'s model over `fixed`'s step length, with `target` (1)
     /// held: the same result, computed from the precomputed propagators.
@@ -66,25 +156,11 @@ impl MuscleFatigue {
         fixed: &FixedStepFatigue,
         target: f64,
     ) -> Result<(), FatigueError> {
-        check_range("target", target, 0.0, 1.0, "")?;
-        let groups = self.groups();
-        let (a, b) = match (&fixed.model, &fixed.group_a, &fixed.group_b) {
-            (FatigueModel::FibreSplit(split), Some(ta), Some(tb)) => {
-                let (target_a, target_b) = split.targets(target, groups.0.capacity());
-                (
-                    step_xia_fixed(ta, groups.0, target_a),
-                    step_xia_fixed(tb, groups.1, target_b),
-                )
-            }
-            (_, Some(t), None) => (step_xia_fixed(t, groups.0, target), groups.1),
-            _ => return self.step(&fixed.model, target, fixed.step),
-        };
-        *self = MuscleFatigue::from_groups(&fixed.model, a, b);
+        check_target(target)?;
+        match fixed.step_groups(self.group_a(), self.group_b(), target) {
+            Some((a, b)) => *self = MuscleFatigue::from_groups(&fixed.model, a, b),
+            None => return self.step(&fixed.model, target, fixed.step),
+        }
         Ok(())
-    }
-
-    #[inline]
-    fn groups(&self) -> (Compartments, Compartments) {
-        (self.group_a(), self.group_b())
     }
 }

@@ -637,27 +637,11 @@ pub(super) struct Fatigue {
 }
 
 impl Fatigue {
-    /// The compartments of one muscle from its values in the state, written by this stage or
-    /// checked by `Simulator::set_state`.
-    fn muscle(&self, values: &[f64]) -> Result<MuscleFatigue, StepError> {
-        const K: usize = MuscleFatigue::N_VALUES;
-        let v: &[f64; K] = values.try_into().map_err(|_| StepError::Fatigue {
-            muscle: String::new(),
-            source: crate::fatigue::FatigueError::WrongLength {
-                expected: K,
-                got: values.len(),
-            },
-        })?;
-        let mut m = self.rested;
-        m.read_trusted_values(v);
-        Ok(m)
-    }
-
     /// Each muscle's force capacity 1 − M_F (eq. 21 of Michaud et al. 2023) from the state.
     fn capacities(&self, state: &State, capacity: &mut [f64]) -> Result<(), StepError> {
-        let values = state.fatigue.chunks_exact(MuscleFatigue::N_VALUES);
+        let (values, _) = state.fatigue.as_chunks::<{ MuscleFatigue::N_VALUES }>();
         for (c, v) in capacity.iter_mut().zip(values) {
-            *c = self.muscle(v)?.capacity();
+            *c = self.model.capacity_of_values(v);
         }
         Ok(())
     }
@@ -676,30 +660,44 @@ impl Fatigue {
         let layout = *out.layout();
         let at = |o, m| layout.offset(o, m, 0);
         let values = out.values_mut();
-        let compartments = state.fatigue.chunks_exact_mut(MuscleFatigue::N_VALUES);
+        let (compartments, _) = state.fatigue.as_chunks_mut::<{ MuscleFatigue::N_VALUES }>();
+        let fixed = dt == self.model.step();
         for (m, ((b, &f), v)) in bounds.iter().zip(forces).zip(compartments).enumerate() {
             let a = b.activation(f);
             values[at(Output::MuscleForce, m)] = f;
             values[at(Output::MuscleActivation, m)] = a;
             state.activation[m] = a;
-            let mut muscle = self.muscle(v)?;
-            let stepped = if dt == self.model.step() {
-                muscle.step_fixed(&self.model, a)
-            } else if dt > 0.0 {
-                muscle.step(self.model.model(), a, dt)
+            let stepped = if fixed {
+                self.model.step_values(v, a)
             } else {
-                Ok(())
+                self.step_other(v, a, dt)
             };
-            stepped
-                .and_then(|()| muscle.write_values(v))
-                .map_err(|source| StepError::Fatigue {
-                    muscle: model.muscles[m].name.clone(),
-                    source,
-                })?;
-            values[at(Output::MuscleActive, m)] = muscle.active();
-            values[at(Output::MuscleFatigued, m)] = muscle.fatigued();
+            let (active, fatigued) = stepped.map_err(|source| StepError::Fatigue {
+                muscle: model.muscles[m].name.clone(),
+                source,
+            })?;
+            values[at(Output::MuscleActive, m)] = active;
+            values[at(Output::MuscleFatigued, m)] = fatigued;
         }
         Ok(())
+    }
+
+    /// One muscle's step by `dt` (s) other than the internal step (0: not advanced), on its
+    /// values in the state; its active and fatigued fractions after it.
+    #[cold]
+    fn step_other(
+        &self,
+        values: &mut [f64; MuscleFatigue::N_VALUES],
+        activation: f64,
+        dt: f64,
+    ) -> Result<(f64, f64), crate::fatigue::FatigueError> {
+        let mut muscle = self.rested;
+        muscle.read_trusted_values(values);
+        if dt > 0.0 {
+            muscle.step(self.model.model(), activation, dt)?;
+        }
+        muscle.write_values(values)?;
+        Ok((muscle.active(), muscle.fatigued()))
     }
 }
 
