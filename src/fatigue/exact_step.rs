@@ -8,6 +8,7 @@
 //! continued in the next regime. The result is exact to round-off for any step length: no
 //! stability limit, no overshoot, and MA + MR + MF = 1 by construction.
 
+use super::compartmental::apply;
 use super::compartments::Compartments;
 use super::three_cc::{Regime, RegimeDynamics, RegimePropagator, Xia};
 
@@ -84,46 +85,174 @@ pub(crate) fn step_xia(law: &Xia, x: Compartments, tl: f64, dt: f64) -> Compartm
 
 /// [`step_xia`] over the step length of `fixed`: the same numbers, with the propagators of the
 /// regime the step starts in taken from the table.
+#[inline]
 pub(crate) fn step_xia_fixed(fixed: &XiaFixedStep, x: Compartments, tl: f64) -> Compartments {
-    match whole_affine_step(fixed, x.values(), tl) {
+    let y = x.values();
+    let fast = match Xia::regime(y[0], y[2], tl) {
+        Regime::Exhausted => whole_exhausted_step(fixed, y, tl),
+        regime => match whole_affine_step(fixed, regime, y, tl) {
+            AffineStep::Stays(end) => Some(end),
+            AffineStep::SlidesToExhausted(at_switch) => whole_exhausted_step(fixed, at_switch, tl),
+            AffineStep::Leaves => None,
+        },
+    };
+    match fast {
         Some(end) => Compartments::raw3(end),
-        None => step_pieces(&fixed.law, Some(fixed), x, tl, fixed.h),
+        None => step_pieces_fixed(fixed, x, tl),
     }
 }
 
-/// The step of nearly every muscle at 1 kHz: it starts tracking or relaxing and provably stays
-/// there, so it is the table's affine flow. The same test as [`first_exit`]'s no-exit test,
-/// written out for these regimes' boundaries (the generic one builds them, and costs about
-/// three times as much); `None` sends the step through [`step_pieces`].
-#[inline]
-fn whole_affine_step(fixed: &XiaFixedStep, y: State, tl: f64) -> Option<State> {
-    let law = &fixed.law;
-    let regime = Xia::regime(y[0], y[2], tl);
-    if regime == Regime::Exhausted {
-        return None;
+/// The steps that leave their regime inside the step, through the generic piece loop.
+#[cold]
+#[inline(never)]
+fn step_pieces_fixed(fixed: &XiaFixedStep, x: Compartments, tl: f64) -> Compartments {
+    step_pieces(&fixed.law, Some(fixed), x, tl, fixed.h)
+}
+
+/// What a step that starts tracking or relaxing does, as far as [`whole_affine_step`] decides.
+enum AffineStep {
+    /// It stays in its regime: the state at the end of the step.
+    Stays(State),
+    /// It starts tracking on MA + MR = TL, moving out: [`step_pieces`] switches to the exhausted
+    /// regime at t = 0, from this state (the flow over no time, which re-derives MR).
+    SlidesToExhausted(State),
+    /// Anything else, for [`step_pieces`].
+    Leaves,
+}
+
+/// One boundary g of a regime along a whole-step piece: g and its slope dg/dt at the start and
+/// at the end. Here g and the slope are [`Boundary::g`] and its slope with the terms of zero
+/// weight left out: they differ at most in the sign of a zero, which no test below tells apart.
+#[derive(Clone, Copy)]
+struct Ends {
+    g0: f64,
+    g1: f64,
+    s0: f64,
+    s1: f64,
+}
+
+impl Ends {
+    /// [`first_exit`]'s no-exit test: inside at both ends and g's slope not turning from falling
+    /// to rising in between.
+    #[inline]
+    fn clear(self) -> bool {
+        self.g0 >= 0.0 && self.g1 >= 0.0 && !(self.s0 < 0.0 && self.s1 > 0.0)
     }
+
+    /// [`first_exit`]'s switch at t = 0: on the boundary to round-off or just outside, and
+    /// moving out.
+    #[inline]
+    fn exits_now(self) -> bool {
+        (self.g0 < 0.0 && self.s0 <= 0.0) || (self.g0 < G_ROUND_OFF && self.s0 < 0.0)
+    }
+
+    /// [`first_exit`] finds no crossing of this boundary, without a search: no switch at
+    /// t = 0, not outside at the end, no dip.
+    #[inline]
+    fn not_crossed(self) -> bool {
+        !self.exits_now() && self.g1 >= 0.0 && !(self.s0 < 0.0 && self.s1 > 0.0)
+    }
+}
+
+/// [`first_exit`] returns `None` for a regime with these two boundaries, decided without a
+/// search: both clear (its first test), or neither crossed (its loop).
+#[inline]
+fn stays_inside(b0: Ends, b1: Ends) -> bool {
+    (b0.clear() && b1.clear()) || (b0.not_crossed() && b1.not_crossed())
+}
+
+/// The step of nearly every muscle at 1 kHz: it starts tracking or relaxing and provably stays
+/// there, so it is the table's affine flow. The same decisions as [`first_exit`]'s, written out
+/// for these regimes' boundaries (the generic one builds them, and costs about three times as
+/// much): no exit, and for a tracking muscle that slides along MA + MR = TL the switch at
+/// t = 0, after which the step is [`whole_exhausted_step`]'s.
+#[inline]
+fn whole_affine_step(fixed: &XiaFixedStep, regime: Regime, y: State, tl: f64) -> AffineStep {
+    let law = &fixed.law;
     let resting = law.resting(regime, tl);
     let (RegimeDynamics::Triangular(sys), RegimePropagator::Triangular(p)) = (
         law.dynamics_at(regime, tl, resting),
         &fixed.propagators[regime_index(regime)][usize::from(resting)],
     ) else {
-        return None;
+        return AffineStep::Leaves;
     };
     let (x0, x1) = ([y[0], y[2]], p.apply([y[0], y[2]], sys.b));
     let (r0, r1) = (sys.rhs(x0), sys.rhs(x1));
-    // Inside at both ends (g ≥ 0), and g's slope not turning from falling to rising in between.
-    let clear =
-        |g0: f64, g1: f64, s0: f64, s1: f64| g0 >= 0.0 && g1 >= 0.0 && !(s0 < 0.0 && s1 > 0.0);
-    let stays = match regime {
-        // MA ≥ TL.
-        Regime::Relaxing => clear(x0[0] - tl, x1[0] - tl, r0[0], r1[0]),
-        // MA < TL, and MF < 1 − TL (MA + MR > TL).
-        _ => {
-            clear(tl - x0[0], tl - x1[0], -r0[0], -r1[0])
-                && clear((1.0 - tl) - x0[1], (1.0 - tl) - x1[1], -r0[1], -r1[1])
-        }
+    let end = [x1[0], 1.0 - x1[0] - x1[1], x1[1]];
+    if regime == Regime::Relaxing {
+        // g = MA − TL (MA ≥ TL), the only boundary.
+        let above = Ends {
+            g0: x0[0] - tl,
+            g1: x1[0] - tl,
+            s0: r0[0],
+            s1: r1[0],
+        };
+        return if above.clear() || above.not_crossed() {
+            AffineStep::Stays(end)
+        } else {
+            AffineStep::Leaves
+        };
+    }
+    // g = TL − MA (MA < TL), then g = (1 − TL) − MF (MA + MR > TL).
+    let below_target = Ends {
+        g0: tl - x0[0],
+        g1: tl - x1[0],
+        s0: -r0[0],
+        s1: -r1[0],
     };
-    stays.then(|| [x1[0], 1.0 - x1[0] - x1[1], x1[1]])
+    let spare = Ends {
+        g0: (1.0 - tl) - x0[1],
+        g1: (1.0 - tl) - x1[1],
+        s0: -r0[1],
+        s1: -r1[1],
+    };
+    if stays_inside(below_target, spare) {
+        AffineStep::Stays(end)
+    } else if !(below_target.clear() && spare.clear())
+        && below_target.not_crossed()
+        && spare.exits_now()
+    {
+        // First_exit takes the earliest crossing, the first boundary on a tie: with MA = TL not
+        // crossed, the switch at t = 0 is to the exhausted regime.
+        AffineStep::SlidesToExhausted([y[0], 1.0 - y[0] - y[2], y[2]])
+    } else {
+        AffineStep::Leaves
+    }
+}
+
+/// A whole step in the exhausted regime from `y`, when the trajectory provably stays there:
+/// the table's e^(hK)·y, under [`first_exit`]'s decisions written out for the exhausted
+/// boundaries (as in [`whole_affine_step`]). `None` sends the step through [`step_pieces`].
+#[inline]
+fn whole_exhausted_step(fixed: &XiaFixedStep, y: State, tl: f64) -> Option<State> {
+    let law = &fixed.law;
+    let resting = law.resting(Regime::Exhausted, tl);
+    let (RegimeDynamics::Cycle(sys), RegimePropagator::Cycle(p)) = (
+        law.dynamics_at(Regime::Exhausted, tl, resting),
+        &fixed.propagators[regime_index(Regime::Exhausted)][usize::from(resting)],
+    ) else {
+        return None;
+    };
+    let end = match p {
+        Some(e) => apply(e, y),
+        None => y,
+    };
+    let (r0, r1) = (sys.rhs(y), sys.rhs(end));
+    // g = MF + (TL − 1) (MA + MR ≤ TL), then g = TL − MA (MA < TL).
+    let short = tl - 1.0;
+    let exhausted = Ends {
+        g0: y[2] + short,
+        g1: end[2] + short,
+        s0: r0[2],
+        s1: r1[2],
+    };
+    let below_target = Ends {
+        g0: tl - y[0],
+        g1: tl - end[0],
+        s0: -r0[0],
+        s1: -r1[0],
+    };
+    stays_inside(exhausted, below_target).then_some(end)
 }
 
 /// A law's regime propagators over one step length, computed once. At 1 kHz nearly every step
@@ -397,5 +526,62 @@ mod tests {
         }
         assert!((one.active() - y[0]).abs() < 1e-9 && (one.fatigued() - y[1]).abs() < 1e-9);
         assert!(one.resting() >= 0.0);
+    }
+
+    /// States on a boundary of their regime to within a few ulps (either side), under laws
+    /// from very slow to fast: the fast paths of [`step_xia_fixed`] must decide every switch
+    /// at t = 0 and every no-exit exactly as [`step_pieces`] does.
+    #[test]
+    fn fast_paths_agree_with_the_piece_loop_on_the_boundaries() {
+        let laws = [
+            (0.05, 0.01, 100.0, 25.0, RestRule::default()),
+            (1e-12, 1e-12, 10.0, 10.0, RestRule::default()),
+            (0.2, 0.0, 1e-3, 1e-3, RestRule::MaGeTl),
+            (0.0, 0.05, 10.0, 10.0, RestRule::TlZero { threshold: 0.01 }),
+        ];
+        let offsets: [f64; 11] = [
+            -1e-6, -1e-15, -2e-16, -1e-17, -1e-300, 0.0, 1e-300, 1e-17, 2e-16, 1e-15, 1e-6,
+        ];
+        let (mut cases, mut fast) = (0, 0);
+        for (fatigue, recovery, develop, relax, rest_rule) in laws {
+            let law = Xia {
+                fatigue,
+                recovery_load: recovery,
+                recovery_rest: 4.0 * recovery,
+                develop,
+                relax,
+                rest_rule,
+            };
+            for h in [1e-4, 1e-3, 0.1] {
+                let fixed = XiaFixedStep::new(law, h);
+                for tl in [0.0f64, 0.005, 0.3, 0.9, 1.0] {
+                    for &d_ma in &offsets {
+                        for &d_mf in &offsets {
+                            // MA = TL − d_ma, MF = 1 − TL + d_mf, or MA a share of what is left.
+                            let mf = ((1.0 - tl) + d_mf).clamp(0.0, 1.0);
+                            for ma in [(tl - d_ma).clamp(0.0, 1.0 - mf), 0.5 * (1.0 - mf), 0.0] {
+                                let x = Compartments::raw3([ma, ((1.0 - mf) - ma).max(0.0), mf]);
+                                let want = step_xia(&law, x, tl, h).values().map(f64::to_bits);
+                                let got = step_xia_fixed(&fixed, x, tl).values().map(f64::to_bits);
+                                assert_eq!(got, want, "{law:?} h {h} tl {tl} {x:?}");
+                                cases += 1;
+                                let y = x.values();
+                                fast += usize::from(match Xia::regime(y[0], y[2], tl) {
+                                    Regime::Exhausted => {
+                                        whole_exhausted_step(&fixed, y, tl).is_some()
+                                    }
+                                    regime => !matches!(
+                                        whole_affine_step(&fixed, regime, y, tl),
+                                        AffineStep::Leaves
+                                    ),
+                                });
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // The grid must reach the fast paths, not only the piece loop.
+        assert!(fast > cases / 2, "{fast} of {cases} on the fast paths");
     }
 }
