@@ -25,6 +25,9 @@ pub struct FixedStepFatigue {
 }
 
 /// The propagator tables of a model, chosen once so that a step dispatches on one tag.
+// Held once per simulator; inline (not boxed) so that the step reads them with no indirection
+// and `FixedStepFatigue` stays `Copy`.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Tables {
     /// No table (no fatigue, Liu's model): steps go through [`MuscleFatigue::step`].

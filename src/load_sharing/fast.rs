@@ -444,7 +444,7 @@ impl FastSolver {
         }
         let h0 = self.qp.upper_terms(&capped!(), &mut self.v);
         let t = 'finish: {
-            if !(h0 > 0.0) {
+            if h0.is_nan() || h0 <= 0.0 {
                 break 'finish None;
             }
             let data = min_max_data!(self, problem);

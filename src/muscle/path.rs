@@ -647,9 +647,12 @@ impl PathWorkspace {
     }
 }
 
-/// The points grouped by body, in body order, each group in point order: (flat index, location)
-/// and (body, group size).
-fn points_by_body(points: &[PointModel]) -> (Vec<(u32, Vector3<f64>)>, Vec<(u32, u32)>) {
+/// Points grouped by body, in body order, each group in point order: (flat index, location in
+/// the body's frame (m)).
+type PointsByBody = Vec<(u32, Vector3<f64>)>;
+
+/// The points grouped by body, and each group's (body, group size).
+fn points_by_body(points: &[PointModel]) -> (PointsByBody, Vec<(u32, u32)>) {
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by_key(|&k| (points[k].body, k));
     let mut bodies: Vec<(u32, u32)> = Vec::new();
