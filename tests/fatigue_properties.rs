@@ -115,6 +115,11 @@ fn fixed_values_follow_plain(
     let mut plain = start;
     let mut values = [0.0; MuscleFatigue::N_VALUES];
     start.write_values(&mut values).unwrap();
+    // The same muscle through the loop over all muscles, with a rested one beside it.
+    let mut all = [[0.0; MuscleFatigue::N_VALUES]; 2];
+    MuscleFatigue::rested(m).write_values(&mut all[0]).unwrap();
+    all[1] = values;
+    let mut rested = MuscleFatigue::rested(m);
     for k in 0..n {
         let target = (tl + k as f64 * drift).clamp(0.0, 1.0);
         plain.step(m, target, h).unwrap();
@@ -122,6 +127,21 @@ fn fixed_values_follow_plain(
         prop_assert_eq!(values.map(f64::to_bits), bits(&plain), "step {}", k);
         prop_assert_eq!(active.to_bits(), plain.active().to_bits());
         prop_assert_eq!(fatigued.to_bits(), plain.fatigued().to_bits());
+        let (mut all_active, mut all_fatigued) = ([0.0; 2], [0.0; 2]);
+        fixed
+            .step_all_values(&mut all, &[0.5, target], &mut all_active, &mut all_fatigued)
+            .unwrap();
+        rested.step(m, 0.5, h).unwrap();
+        prop_assert_eq!(all[0].map(f64::to_bits), bits(&rested));
+        prop_assert_eq!(all[1].map(f64::to_bits), values.map(f64::to_bits));
+        prop_assert_eq!(
+            all_active.map(f64::to_bits),
+            [rested.active(), active].map(f64::to_bits)
+        );
+        prop_assert_eq!(
+            all_fatigued.map(f64::to_bits),
+            [rested.fatigued(), fatigued].map(f64::to_bits)
+        );
         let mut back = MuscleFatigue::rested(m);
         back.read_trusted_values(&values);
         prop_assert_eq!(
@@ -145,6 +165,37 @@ fn check(s: &MuscleFatigue) -> Result<(), TestCaseError> {
     }
     prop_assert!((s.active() + s.resting() + s.fatigued() - 1.0).abs() <= 1e-12);
     Ok(())
+}
+
+/// The loop over all muscles stops at the first bad target, naming its muscle, with the
+/// muscles before it stepped and those after it left as they were.
+#[test]
+fn step_all_values_stops_at_the_first_bad_target() {
+    let models = [
+        FatigueModel::Zhou(ZhouZa {
+            fatigue_rate: 0.01,
+            recovery_rate: 0.002,
+            activation_time_constant: 0.01,
+            deactivation_time_constant: 0.04,
+        }),
+        FatigueModel::None,
+    ];
+    for m in models {
+        let fixed = FixedStepFatigue::new(m, 1e-3).unwrap();
+        let mut rested = [0.0; MuscleFatigue::N_VALUES];
+        MuscleFatigue::rested(&m).write_values(&mut rested).unwrap();
+        let mut all = [rested; 3];
+        let (mut active, mut fatigued) = ([0.0; 3], [0.0; 3]);
+        let err = fixed
+            .step_all_values(&mut all, &[0.5, f64::NAN, 0.5], &mut active, &mut fatigued)
+            .unwrap_err();
+        assert_eq!(err.0, 1, "{m:?}");
+        let mut first = rested;
+        let stepped = fixed.step_values(&mut first, 0.5).unwrap();
+        assert_eq!(all[0].map(f64::to_bits), first.map(f64::to_bits), "{m:?}");
+        assert_eq!((active[0], fatigued[0]), stepped, "{m:?}");
+        assert_eq!(all[2], rested, "{m:?}");
+    }
 }
 
 proptest! {

@@ -86,6 +86,9 @@ impl FixedStepFatigue {
         check_target(target)?;
         let a = Compartments::from_trusted_values(values[0], values[1], values[2]);
         let b = Compartments::from_trusted_values(values[3], values[4], values[5]);
+        if let Tables::Whole(t) = &self.tables {
+            return Ok(step_whole(t, values, a, b, target));
+        }
         let (a, b) = match self.step_groups(a, b, target) {
             Some(ab) => ab,
             None => {
@@ -99,6 +102,40 @@ impl FixedStepFatigue {
         *values = [a0, a1, a2, b0, b1, b2];
         let m = MuscleFatigue::from_groups(&self.model, a, b);
         Ok((m.active(), m.fatigued()))
+    }
+
+    /// [`FixedStepFatigue::step_values`] for each muscle m of the shortest of the slices: its
+    /// values `values[m]` stepped with `targets[m]` held, its active and fatigued fractions
+    /// after the step into `active[m]` and `fatigued[m]`. On an error, the index of the muscle
+    /// (the muscles before it are stepped). One loop over the muscles, with the model's tables
+    /// chosen once: per muscle, a call of [`FixedStepFatigue::step_values`] and its result
+    /// through memory cost about as much as the step itself.
+    pub fn step_all_values(
+        &self,
+        values: &mut [[f64; MuscleFatigue::N_VALUES]],
+        targets: &[f64],
+        active: &mut [f64],
+        fatigued: &mut [f64],
+    ) -> Result<(), (usize, FatigueError)> {
+        let muscles = values
+            .iter_mut()
+            .zip(targets)
+            .zip(active.iter_mut().zip(fatigued.iter_mut()))
+            .enumerate();
+        let Tables::Whole(t) = &self.tables else {
+            for (m, ((v, &target), (a, f))) in muscles {
+                (*a, *f) = self.step_values(v, target).map_err(|e| (m, e))?;
+            }
+            return Ok(());
+        };
+        for (m, ((v, &target), (a, f))) in muscles {
+            // `step_values` with these tables.
+            check_target(target).map_err(|e| (m, e))?;
+            let ga = Compartments::from_trusted_values(v[0], v[1], v[2]);
+            let gb = Compartments::from_trusted_values(v[3], v[4], v[5]);
+            (*a, *f) = step_whole(t, v, ga, gb, target);
+        }
+        Ok(())
     }
 
     /// [`MuscleFatigue::capacity`] of the muscle whose state values are `values` (as for
@@ -134,6 +171,24 @@ impl FixedStepFatigue {
             Tables::None => None,
         }
     }
+}
+
+/// A step of [`Tables::Whole`] from the groups `a` and `b` read from `values` (with `target`
+/// checked), written back into `values`; the muscle's active and fatigued fractions after it.
+/// Group B is not stepped, and with φ = 1 the muscle's fractions are group A's (as
+/// [`MuscleFatigue::active`] and [`MuscleFatigue::fatigued`] take them).
+#[inline]
+fn step_whole(
+    t: &XiaFixedStep,
+    values: &mut [f64; MuscleFatigue::N_VALUES],
+    a: Compartments,
+    b: Compartments,
+    target: f64,
+) -> (f64, f64) {
+    let [a0, a1, a2] = step_xia_fixed(t, a, target).values();
+    let [b0, b1, b2] = b.values();
+    *values = [a0, a1, a2, b0, b1, b2];
+    (a0, a2)
 }
 
 /// The check of [`MuscleFatigue::step`] on the target, with the test written so that the

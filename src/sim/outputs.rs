@@ -447,6 +447,18 @@ impl Outputs {
         &mut self.values[r]
     }
 
+    /// The values of two different outputs, to write side by side.
+    pub fn get_pair_mut(&mut self, first: Output, second: Output) -> (&mut [f64], &mut [f64]) {
+        let (r1, r2) = (self.layout.range(first), self.layout.range(second));
+        if r1.start <= r2.start {
+            let (low, high) = self.values.split_at_mut(r2.start);
+            (&mut low[r1], &mut high[..r2.len()])
+        } else {
+            let (low, high) = self.values.split_at_mut(r1.start);
+            (&mut high[..r1.len()], &mut low[r2])
+        }
+    }
+
     /// The vector of a per-level output at `level`, or of an angles output (`element` 0).
     pub fn vector(&self, output: Output, element: usize) -> Vector3<f64> {
         let k = self.layout.offset(output, element, 0);

@@ -648,6 +648,8 @@ impl Fatigue {
 
     /// Muscle forces and activations at the `bounds` into `out` and `state`, and each muscle's
     /// compartments in `state` advanced by `dt` (s) under its activation (0: not advanced).
+    /// On an error in muscle m, the forces and activations of every muscle are written and the
+    /// compartments of the muscles before m are advanced.
     fn advance(
         &mut self,
         model: &Model,
@@ -657,34 +659,49 @@ impl Fatigue {
         state: &mut State,
         out: &mut Outputs,
     ) -> Result<(), StepError> {
-        let layout = *out.layout();
-        let at = |o, m| layout.offset(o, m, 0);
-        let values = out.values_mut();
+        let n = bounds.len().min(forces.len());
+        let activation = &mut state.activation[..n];
+        for (a, (b, &f)) in activation.iter_mut().zip(bounds.iter().zip(forces)) {
+            *a = b.activation(f);
+        }
+        out.get_mut(Output::MuscleForce)[..n].copy_from_slice(&forces[..n]);
+        out.get_mut(Output::MuscleActivation)[..n].copy_from_slice(activation);
         let (compartments, _) = state.fatigue.as_chunks_mut::<{ MuscleFatigue::N_VALUES }>();
-        let fixed = dt == self.model.step();
-        for (m, ((b, &f), v)) in bounds.iter().zip(forces).zip(compartments).enumerate() {
-            let a = b.activation(f);
-            values[at(Output::MuscleForce, m)] = f;
-            values[at(Output::MuscleActivation, m)] = a;
-            state.activation[m] = a;
-            let stepped = if fixed {
-                self.model.step_values(v, a)
-            } else {
-                self.step_other(v, a, dt)
-            };
-            let (active, fatigued) = stepped.map_err(|source| StepError::Fatigue {
-                muscle: model.muscles[m].name.clone(),
-                source,
-            })?;
-            values[at(Output::MuscleActive, m)] = active;
-            values[at(Output::MuscleFatigued, m)] = fatigued;
+        let (active, fatigued) = out.get_pair_mut(Output::MuscleActive, Output::MuscleFatigued);
+        let stepped = if dt == self.model.step() {
+            self.model
+                .step_all_values(compartments, &state.activation[..n], active, fatigued)
+        } else {
+            self.step_all_other(compartments, &state.activation[..n], dt, active, fatigued)
+        };
+        stepped.map_err(|(m, source)| StepError::Fatigue {
+            muscle: model.muscles[m].name.clone(),
+            source,
+        })
+    }
+
+    /// [`Fatigue::step_other`] for each muscle, as [`FixedStepFatigue::step_all_values`].
+    #[cold]
+    fn step_all_other(
+        &self,
+        values: &mut [[f64; MuscleFatigue::N_VALUES]],
+        activation: &[f64],
+        dt: f64,
+        active: &mut [f64],
+        fatigued: &mut [f64],
+    ) -> Result<(), (usize, crate::fatigue::FatigueError)> {
+        let muscles = values
+            .iter_mut()
+            .zip(activation)
+            .zip(active.iter_mut().zip(fatigued.iter_mut()));
+        for (m, ((v, &a), (act, fat))) in muscles.enumerate() {
+            (*act, *fat) = self.step_other(v, a, dt).map_err(|e| (m, e))?;
         }
         Ok(())
     }
 
     /// One muscle's step by `dt` (s) other than the internal step (0: not advanced), on its
     /// values in the state; its active and fatigued fractions after it.
-    #[cold]
     fn step_other(
         &self,
         values: &mut [f64; MuscleFatigue::N_VALUES],
