@@ -23,11 +23,24 @@ use super::workspace::{DynamicsWorkspace, check_len};
 
 /// Body-fixed x-y-z Euler angles (R = Rx(θ₀)·Ry(θ₁)·Rz(θ₂)) of a rotation matrix (rad).
 pub fn body_fixed_xyz(r: &Matrix3<f64>) -> Vector3<f64> {
-    let sb = r[(0, 2)].clamp(-1.0, 1.0);
-    let b = sb.atan2((r[(0, 0)] * r[(0, 0)] + r[(0, 1)] * r[(0, 1)]).sqrt());
-    let a = (-r[(1, 2)]).atan2(r[(2, 2)]);
-    let c = (-r[(0, 1)]).atan2(r[(0, 0)]);
+    body_fixed_xyz_of([r[(0, 0)], r[(0, 1)], r[(0, 2)], r[(1, 2)], r[(2, 2)]])
+}
+
+/// [`body_fixed_xyz`] from the only entries it reads, `[r₀₀, r₀₁, r₀₂, r₁₂, r₂₂]`.
+#[inline]
+fn body_fixed_xyz_of([r00, r01, r02, r12, r22]: [f64; 5]) -> Vector3<f64> {
+    let sb = r02.clamp(-1.0, 1.0);
+    let b = sb.atan2((r00 * r00 + r01 * r01).sqrt());
+    let a = (-r12).atan2(r22);
+    let c = (-r01).atan2(r00);
     Vector3::new(a, b, c)
+}
+
+/// Entry (i, j) of `aᵀ·b`, summed as nalgebra's `a.tr_mul(b)` does (column i of a dotted with
+/// column j of b: `(a₀ᵢb₀ⱼ + a₁ᵢb₁ⱼ) + a₂ᵢb₂ⱼ`).
+#[inline]
+fn tr_mul_entry(a: &Matrix3<f64>, b: &Matrix3<f64>, i: usize, j: usize) -> f64 {
+    a[(0, i)] * b[(0, j)] + a[(1, i)] * b[(1, j)] + a[(2, i)] * b[(2, j)]
 }
 
 /// N(θ) with θ̇ = N ω, ω the angular velocity in the rotated (body) frame, for body-fixed x-y-z
@@ -98,19 +111,30 @@ pub fn bushing_forces(
 fn bushing_wrenches(bm: &BushingModel, ws: &DynamicsWorkspace) -> (SpatialForce, SpatialForce) {
     let x_g_b1 = &ws.x_ground_body[bm.body1];
     let x_g_b2 = &ws.x_ground_body[bm.body2];
-    // Composing with an identity frame gives the body pose itself (1·x + 0·y + 0·z = x).
+    // Composing with an identity frame gives the body pose itself (1·x + 0·y + 0·z = x), so
+    // the pose is borrowed, not copied.
+    let (composed_f, composed_m);
     let x_g_f = if bm.f_is_body1 {
-        *x_g_b1
+        x_g_b1
     } else {
-        x_g_b1.compose(&bm.x_body1_f)
+        composed_f = x_g_b1.compose(&bm.x_body1_f);
+        &composed_f
     };
     let x_g_m = if bm.m_is_body2 {
-        *x_g_b2
+        x_g_b2
     } else {
-        x_g_b2.compose(&bm.x_body2_m)
+        composed_m = x_g_b2.compose(&bm.x_body2_m);
+        &composed_m
     };
-    let r_f_m = x_g_f.rotation.tr_mul(&x_g_m.rotation);
-    let theta = body_fixed_xyz(&r_f_m);
+    // R_FM = R_Fᵀ·R_M, only the five entries the angles read.
+    let (r_f, r_m) = (&x_g_f.rotation, &x_g_m.rotation);
+    let theta = body_fixed_xyz_of([
+        tr_mul_entry(r_f, r_m, 0, 0),
+        tr_mul_entry(r_f, r_m, 0, 1),
+        tr_mul_entry(r_f, r_m, 0, 2),
+        tr_mul_entry(r_f, r_m, 1, 2),
+        tr_mul_entry(r_f, r_m, 2, 2),
+    ]);
     // Velocities relative to ground, in ground axes, of the two frames' origins.
     let w1 = x_g_b1.transform_vector(&ws.v_body[bm.body1].angular);
     let w2 = x_g_b2.transform_vector(&ws.v_body[bm.body2].angular);
