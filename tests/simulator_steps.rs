@@ -5,12 +5,16 @@
 
 mod dynamics_models;
 
-use aviator_neck::sim::{Inputs, Parameters, Simulator};
+use aviator_neck::sim::{FailureMode, Inputs, Parameters, Simulator};
 use dynamics_models::hyoid_csv::osim_model;
 
 fn simulator() -> Simulator {
+    simulator_with(Parameters::default())
+}
+
+fn simulator_with(params: Parameters) -> Simulator {
     let neck = osim_model();
-    let mut sim = Simulator::new(neck, Parameters::default(), 0.0).unwrap();
+    let mut sim = Simulator::new(neck, params, 0.0).unwrap();
     let mut inputs = Inputs::default();
     inputs.load_factor.z = -5.0;
     sim.set_inputs(inputs).unwrap();
@@ -50,27 +54,35 @@ fn other_step_lengths_are_split_evenly_and_end_on_time() {
     assert_ne!(a.state().fatigue, b.state().fatigue);
 }
 
-/// The internal steps before a communication point skip the joint reactions and net loads
-/// (no state depends on them): one advance of 10 ms must give the bits of ten advances of 1 ms,
-/// each of which computes them.
+/// The internal steps before a communication point skip the joint reactions, net loads and head
+/// orientation outputs (no state depends on them): one advance of 10 ms must give the bits of
+/// ten advances of 1 ms, each of which computes them, whether the reserves hold the posture or
+/// the head moves (where the head's outputs can also clear `posture_held`).
 #[test]
 fn unobserved_internal_steps_change_no_output() {
-    let (mut whole, mut split) = (simulator(), simulator());
-    for _ in 0..20 {
-        whole.advance(0.01).unwrap();
-        for _ in 0..10 {
-            split.advance(0.001).unwrap();
+    for failure in [FailureMode::ReservesHold, FailureMode::HeadMoves] {
+        let params = Parameters {
+            failure,
+            ..Parameters::default()
+        };
+        let (mut whole, mut split) = (simulator_with(params), simulator_with(params));
+        for _ in 0..20 {
+            whole.advance(0.01).unwrap();
+            for _ in 0..10 {
+                split.advance(0.001).unwrap();
+            }
+            assert_eq!(whole.state().q, split.state().q, "{failure:?}");
+            assert_eq!(whole.state().fatigue, split.state().fatigue, "{failure:?}");
+            assert_eq!(whole.outputs(), split.outputs(), "{failure:?}");
         }
-        assert_eq!(whole.state().q, split.state().q);
-        assert_eq!(whole.state().fatigue, split.state().fatigue);
-        assert_eq!(whole.outputs(), split.outputs());
+        let out = whole.outputs();
+        assert!(
+            out.level_net_moment(7).iter().any(|m| *m != 0.0),
+            "the compared outputs include the net loads"
+        );
+        assert!(
+            out.head_orientation().iter().any(|a| *a != 0.0),
+            "the compared outputs include the head's orientation"
+        );
     }
-    assert!(
-        whole
-            .outputs()
-            .level_net_moment(7)
-            .iter()
-            .any(|m| *m != 0.0),
-        "the compared outputs include the net loads"
-    );
 }

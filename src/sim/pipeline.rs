@@ -46,14 +46,17 @@ impl StageClock for NoClock {
     fn lap(&mut self, _stage: usize) {}
 }
 
-/// Whether a step's outputs are read after it. The joint reactions and net loads change no
-/// state, so the internal steps before a communication point (whose outputs the next step
-/// overwrites unread) skip them: a tenth of a step, in the FMU's 10 ms doStep nine times over.
+/// Whether a step's outputs are read after it. The joint reactions and net loads, and the
+/// head's orientation outputs (with the posture lost when the head strays, which is an output
+/// of that step only), change no state, so the internal steps before a communication point
+/// (whose outputs the next step overwrites unread) skip them: a tenth of a step, in the FMU's
+/// 10 ms doStep nine times over.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Observed {
     /// The last step before the caller reads the outputs: every output is computed.
     Yes,
-    /// A step whose outputs nobody reads: the joint reactions and net loads are left stale.
+    /// A step whose outputs nobody reads: the joint reactions, net loads and head orientation
+    /// outputs are left stale.
     No,
 }
 
@@ -145,8 +148,8 @@ impl Pipeline {
                 forces,
                 out,
             )?;
+            self.control.head_outputs(&body.dws, self.failure, out);
         }
-        self.control.head_outputs(&body.dws, self.failure, out);
         clock.lap(7);
         if dt > 0.0 {
             self.motion.integrate(state, dt)?;
