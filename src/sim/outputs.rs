@@ -565,6 +565,23 @@ mod tests {
     }
 
     #[test]
+    fn a_pair_of_outputs_is_their_own_ranges_in_either_order() {
+        let mut o = Outputs::new(OutputLayout::new(3, 2));
+        let nonzero = |o: &Outputs| o.values().iter().filter(|v| **v != 0.0).count();
+        let before = nonzero(&o);
+        let (a, f) = o.get_pair_mut(Output::MuscleActive, Output::MuscleFatigued);
+        a.fill(1.0);
+        f.fill(2.0);
+        let (f, a) = o.get_pair_mut(Output::MuscleFatigued, Output::MuscleActive);
+        assert_eq!((a.len(), f.len()), (3, 3));
+        f[0] = 3.0;
+        a[2] = 4.0;
+        assert_eq!(o.get(Output::MuscleActive), [1.0, 1.0, 4.0]);
+        assert_eq!(o.get(Output::MuscleFatigued), [3.0, 2.0, 2.0]);
+        assert_eq!(nonzero(&o), before + 6, "nothing outside the two ranges");
+    }
+
+    #[test]
     fn accessors_read_what_was_written_at_the_offsets() {
         let mut o = Outputs::new(OutputLayout::new(3, 2));
         assert!(o.posture_held());
