@@ -447,6 +447,18 @@ impl Outputs {
         &mut self.values[r]
     }
 
+    /// The values of two different outputs, to write side by side.
+    pub fn get_pair_mut(&mut self, first: Output, second: Output) -> (&mut [f64], &mut [f64]) {
+        let (r1, r2) = (self.layout.range(first), self.layout.range(second));
+        if r1.start <= r2.start {
+            let (low, high) = self.values.split_at_mut(r2.start);
+            (&mut low[r1], &mut high[..r2.len()])
+        } else {
+            let (low, high) = self.values.split_at_mut(r1.start);
+            (&mut high[..r1.len()], &mut low[r2])
+        }
+    }
+
     /// The vector of a per-level output at `level`, or of an angles output (`element` 0).
     pub fn vector(&self, output: Output, element: usize) -> Vector3<f64> {
         let k = self.layout.offset(output, element, 0);
@@ -550,6 +562,23 @@ mod tests {
         assert_eq!(l.len(), 4 * 24 + 4 * 72 + 6 + 1 + 3 + 3 + 1);
         assert_eq!(l.offset(Output::LevelNetMoment, 7, 2), 24 + 23);
         assert_eq!(l.offset(Output::MuscleActive, 5, 0), 96 + 2 * 72 + 5);
+    }
+
+    #[test]
+    fn a_pair_of_outputs_is_their_own_ranges_in_either_order() {
+        let mut o = Outputs::new(OutputLayout::new(3, 2));
+        let nonzero = |o: &Outputs| o.values().iter().filter(|v| **v != 0.0).count();
+        let before = nonzero(&o);
+        let (a, f) = o.get_pair_mut(Output::MuscleActive, Output::MuscleFatigued);
+        a.fill(1.0);
+        f.fill(2.0);
+        let (f, a) = o.get_pair_mut(Output::MuscleFatigued, Output::MuscleActive);
+        assert_eq!((a.len(), f.len()), (3, 3));
+        f[0] = 3.0;
+        a[2] = 4.0;
+        assert_eq!(o.get(Output::MuscleActive), [1.0, 1.0, 4.0]);
+        assert_eq!(o.get(Output::MuscleFatigued), [3.0, 2.0, 2.0]);
+        assert_eq!(nonzero(&o), before + 6, "nothing outside the two ranges");
     }
 
     #[test]
