@@ -4,7 +4,7 @@
 //! the cervical loads, the unmet torques, and the most active muscles' activation and fatigue.
 //!
 //! `cargo run --release --example core_run -- [--profile constant:7.5] [--duration 300]
-//! [--out out/constant-7.5g] [--step 0.01]`
+//! [--out out/constant-7.5g] [--step 0.01] [--coupling coupled|independent]`
 //!
 //! Profiles: `constant:G`, `plateau:G` (1 G, then a 1 G/s onset to G), `acm` (the main study's),
 //! `sacm` (Burton's SACM), or a CSV file `time_s,gz_g`. G is +Gz (eyeballs down) (g).
@@ -14,6 +14,7 @@ mod study_series;
 
 use std::path::{Path, PathBuf};
 
+use aviator_neck::dynamics::CouplingMode;
 use aviator_neck::fmi::variables::{Kind, VariableTable};
 use aviator_neck::model::osim::read_osim_file;
 use aviator_neck::model::packaged::PackagedModel;
@@ -42,6 +43,9 @@ struct Args {
     /// Neck model (default: the HYOID 1.2 neck in data/).
     #[arg(long)]
     model: Option<PathBuf>,
+    /// Cervical rotations: `coupled` (the model's couplers) or `independent` (all 24, Zhou).
+    #[arg(long, default_value = "coupled")]
+    coupling: String,
 }
 
 fn main() {
@@ -84,6 +88,15 @@ fn run(args: &Args) -> Result<(), String> {
         ));
     }
     let profile = profile(&args.profile)?;
+    let coupling = match args.coupling.as_str() {
+        "coupled" => CouplingMode::Coupled,
+        "independent" => CouplingMode::AllIndependent,
+        other => {
+            return Err(format!(
+                "--coupling {other}: expected coupled or independent"
+            ));
+        }
+    };
     let path = match &args.model {
         Some(p) => p.clone(),
         None => PackagedModel::HyoidNeck.osim(),
@@ -96,6 +109,7 @@ fn run(args: &Args) -> Result<(), String> {
         let dir = args.out.join(name);
         let params = Parameters {
             posture: preset,
+            coupling,
             ..Parameters::default()
         };
         let sim = Simulator::new(neck.clone(), params, 0.0).map_err(|e| e.to_string())?;
