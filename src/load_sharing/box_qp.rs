@@ -25,6 +25,7 @@
 //! reserves are then r = τ − R·F, so torque balance holds exactly.
 
 mod active_set;
+mod band;
 mod dual_newton;
 mod kernels;
 

@@ -35,6 +35,8 @@ pub struct CoordinateSharing {
     reserve: DVector<f64>,
     /// Generalized forces applied this step, reduced coordinates (N·m).
     applied: Vec<f64>,
+    /// R·F on the rows this step (N·m).
+    muscle_torque: DVector<f64>,
 }
 
 impl CoordinateSharing {
@@ -58,6 +60,7 @@ impl CoordinateSharing {
             reserves_applied,
             reserve: DVector::zeros(n_rows),
             applied: vec![0.0; n_reduced],
+            muscle_torque: DVector::zeros(n_rows),
         }
     }
 
@@ -111,23 +114,36 @@ impl CoordinateSharing {
             let p = self.sharing.problem_mut();
             metric.transform_rows(&mut p.moment_arms, &mut p.tau);
         }
-        let solution = self.sharing.solve()?;
+        self.sharing.solve()?;
+        let solution = self.sharing.solution();
         match &self.metric {
             Some(metric) => metric.reserves(&solution.reserve, &mut self.reserve),
             None => self.reserve.copy_from(&solution.reserve),
         }
 
-        // Rᵀ F by columns (muscles in order, as a row-by-row sum adds them); the torque rows
-        // have no moment arms and are set below.
+        // Rᵀ F (muscles in order, as a row-by-row sum adds them); the torque rows have no
+        // moment arms and are set below.
         self.applied.fill(0.0);
-        let n_muscles = bounds.len();
-        let arms_by_column = arms.as_slice();
-        for &r in &self.rows {
-            let column = &arms_by_column[r * n_muscles..(r + 1) * n_muscles];
-            self.applied[r] = column
-                .iter()
-                .zip(solution.force.as_slice())
-                .fold(0.0, |t, (arm, f)| t + arm * f);
+        let force = solution.force.as_slice();
+        if self.metric.is_none() {
+            // The problem's R holds these very arms: muscle by muscle down its columns, each
+            // row's sum takes the same terms in the same order, with the rows side by side
+            // (vector lanes) rather than one strided pass per row.
+            let torque = self.muscle_torque.as_mut_slice();
+            muscle_torque(self.sharing.problem().moment_arms.as_slice(), force, torque);
+            for (&r, &t) in self.rows.iter().zip(torque.iter()) {
+                self.applied[r] = t;
+            }
+        } else {
+            let n_muscles = bounds.len();
+            let arms_by_column = arms.as_slice();
+            for &r in &self.rows {
+                let column = &arms_by_column[r * n_muscles..(r + 1) * n_muscles];
+                self.applied[r] = column
+                    .iter()
+                    .zip(force)
+                    .fold(0.0, |t, (arm, f)| t + arm * f);
+            }
         }
         let mut held = true;
         for (row, &r) in self.rows.iter().enumerate() {
@@ -158,4 +174,33 @@ impl CoordinateSharing {
     pub fn applied(&self) -> &[f64] {
         &self.applied
     }
+}
+
+/// `out` = R·F for R column-major with `out.len()` rows, muscle by muscle (each row's sum from
+/// +0 in muscle order, as `fold(0.0, |t, (a, f)| t + a·f)` along the row gives it). The neck's
+/// sizes (6 coupled rows, 24 independent) keep the sums in registers.
+fn muscle_torque(r: &[f64], force: &[f64], out: &mut [f64]) {
+    match out.len() {
+        6 => muscle_torque_fixed::<6>(r, force, out),
+        24 => muscle_torque_fixed::<24>(r, force, out),
+        n => {
+            out.fill(0.0);
+            for (column, &f) in r.chunks_exact(n).zip(force) {
+                for (t, arm) in out.iter_mut().zip(column) {
+                    *t += arm * f;
+                }
+            }
+        }
+    }
+}
+
+fn muscle_torque_fixed<const N: usize>(r: &[f64], force: &[f64], out: &mut [f64]) {
+    let (columns, _) = r.as_chunks::<N>();
+    let mut acc = [0.0f64; N];
+    for (column, &f) in columns.iter().zip(force) {
+        for (t, arm) in acc.iter_mut().zip(column) {
+            *t += arm * f;
+        }
+    }
+    out.copy_from_slice(&acc);
 }

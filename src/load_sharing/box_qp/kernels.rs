@@ -9,6 +9,7 @@
 //! Skipping exact zeros leaves every sum as it was: adding ±0 changes a nonzero sum not at all and
 //! a zero one at most in its sign (a column that is zero throughout, which no neck muscle has).
 
+use super::band::{self, by_band_length};
 use super::{Bound, BoxQpData, dot};
 
 /// What the dual evaluation at one λ produces besides F, u and the states.
@@ -32,14 +33,32 @@ pub(super) struct DualOut<'a> {
 pub(crate) const UNROLLED_ROWS: usize = 12;
 
 /// Per muscle, the smallest row range `start..end` outside which its column of `r` (n_c rows,
-/// column-major) is exactly zero (`0..0` for a zero column).
+/// column-major) is exactly zero (`0..0` for a zero column). `band` holds the last problem's
+/// bands: from one step to the next a muscle's moment arms keep their zero pattern, and
+/// checking that a band still fits (nonzero ends, only zeros outside, without a branch per
+/// entry) costs half of searching for it.
 pub(crate) fn nonzero_bands(r: &[f64], n_c: usize, band: &mut [(u32, u32)]) {
     for (b, col) in band.iter_mut().zip(r.chunks_exact(n_c)) {
-        let start = col.iter().position(|&a| a != 0.0).unwrap_or(0);
-        let end = col.iter().rposition(|&a| a != 0.0).map_or(start, |e| e + 1);
-        // Rows fit u32 (the problem's coordinates).
-        *b = (start as u32, end as u32);
+        let (start, end) = (b.0 as usize, b.1 as usize);
+        let still_tight = start < end
+            && end <= n_c
+            && col[start] != 0.0
+            && col[end - 1] != 0.0
+            && all_zero(&col[..start])
+            && all_zero(&col[end..]);
+        if !still_tight {
+            let start = col.iter().position(|&a| a != 0.0).unwrap_or(0);
+            let end = col.iter().rposition(|&a| a != 0.0).map_or(start, |e| e + 1);
+            // Rows fit u32 (the problem's coordinates).
+            *b = (start as u32, end as u32);
+        }
     }
+}
+
+/// Whether every value is ±0: the bits but the sign ORed together (a reduction the compiler
+/// vectorises, unlike a search that stops at the first nonzero).
+fn all_zero(x: &[f64]) -> bool {
+    x.iter().fold(0u64, |m, v| m | (v.to_bits() << 1)) == 0
 }
 
 /// Column `col` of muscle `i` cut to its band, with the band's first row.
@@ -218,12 +237,14 @@ fn newton_banded<const N: usize>(m: &mut [f64], d: &BoxQpData, state: &[Bound]) 
         }
         let col: [f64; N] = *col;
         let (a0, b0) = (a0 as usize, b0 as usize);
-        for k in a0..b0 {
-            let a = col[k] * inv;
-            for (mj, &cj) in acc[k][k..b0].iter_mut().zip(&col[k..b0]) {
-                *mj += a * cj;
+        by_band_length!(b0 - a0, L => band::rank_one::<N, L>(acc, &col, a0, inv), _ => {
+            for k in a0..b0 {
+                let a = col[k] * inv;
+                for (mj, &cj) in acc[k][k..b0].iter_mut().zip(&col[k..b0]) {
+                    *mj += a * cj;
+                }
             }
-        }
+        });
     }
 }
 
@@ -512,9 +533,11 @@ fn fixed_rhs_banded<const N: usize>(
     for (((col, s), &f), &(a0, b0)) in muscles {
         if *s != Bound::Free {
             let (a0, b0) = (a0 as usize, b0 as usize);
-            for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
-                *r -= a * f;
-            }
+            by_band_length!(b0 - a0, L => band::sub_scaled::<L>(&mut acc[a0..], &col[a0..], f), _ => {
+                for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
+                    *r -= a * f;
+                }
+            });
         }
     }
     rhs.copy_from_slice(&acc);
@@ -576,11 +599,16 @@ fn free_torque_banded<const N: usize>(
     for (((col, s), &inv), &(a0, b0)) in muscles {
         if *s == Bound::Free {
             let (a0, b0) = (a0 as usize, b0 as usize);
-            let col = &col[a0..b0];
-            let f = dot(col, &lam[a0..]) * inv;
-            for (o, a) in acc[a0..b0].iter_mut().zip(col) {
-                *o += a * f;
-            }
+            by_band_length!(b0 - a0, L => {
+                let f = band::dot::<L>(&col[a0..], &lam[a0..]) * inv;
+                band::add_scaled::<L>(&mut acc[a0..], &col[a0..], f);
+            }, _ => {
+                let col = &col[a0..b0];
+                let f = dot(col, &lam[a0..]) * inv;
+                for (o, a) in acc[a0..b0].iter_mut().zip(col) {
+                    *o += a * f;
+                }
+            });
         }
     }
     out.copy_from_slice(&acc);
@@ -656,8 +684,9 @@ fn answer_banded<const N: usize>(
     for (i, col) in cols.iter().enumerate().take(u.len()) {
         let (a0, b0) = d.band[i];
         let (a0, b0) = (a0 as usize, b0 as usize);
-        let col = &col[a0..b0];
-        let ui = dot(col, &lam[a0..]);
+        let ui = by_band_length!(b0 - a0, L => band::dot::<L>(&col[a0..], &lam[a0..]), _ => {
+            dot(&col[a0..b0], &lam[a0..])
+        });
         u[i] = ui;
         if state[i] == Bound::Free {
             let x = ui * d.inv_w[i];
@@ -665,9 +694,11 @@ fn answer_banded<const N: usize>(
             force[i] = x.clamp(d.lo[i], d.hi[i]);
         }
         let f = force[i];
-        for (r, a) in acc[a0..b0].iter_mut().zip(col) {
-            *r -= a * f;
-        }
+        by_band_length!(b0 - a0, L => band::sub_scaled::<L>(&mut acc[a0..], &col[a0..], f), _ => {
+            for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
+                *r -= a * f;
+            }
+        });
     }
     reserve.copy_from_slice(&acc);
     outside
@@ -727,9 +758,16 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut r = vec![0.0; N_C * N_M];
-        for col in r.chunks_exact_mut(N_C) {
-            let a = (next() * N_C as f64) as usize;
-            let b = a + 1 + (next() * (N_C - a) as f64) as usize;
+        for (i, col) in r.chunks_exact_mut(N_C).enumerate() {
+            let (a, b) = if i % 2 == 0 {
+                // Whole levels of three rotations, as the neck's muscles span (the band
+                // lengths with loops of fixed length).
+                let a = 3 * (next() * 8.0) as usize;
+                (a, a + 3 * (1 + (next() * ((N_C - a) / 3) as f64) as usize))
+            } else {
+                let a = (next() * N_C as f64) as usize;
+                (a, a + 1 + (next() * (N_C - a) as f64) as usize)
+            };
             for x in &mut col[a..b.min(N_C)] {
                 *x = 0.05 * (next() - 0.5);
             }
@@ -774,13 +812,44 @@ mod tests {
 
     #[test]
     fn bands_bound_the_nonzeros() {
-        let p = banded_problem();
+        let mut p = banded_problem();
+        let check = |r: &[f64], band: &[(u32, u32)]| {
+            for (col, &(a, b)) in r.chunks_exact(N_C).zip(band) {
+                let (a, b) = (a as usize, b as usize);
+                assert!(col[..a].iter().chain(&col[b..]).all(|&x| x == 0.0));
+                assert!(col[a] != 0.0 && col[b - 1] != 0.0);
+            }
+        };
         let mut band = vec![(0, 0); N_M];
         nonzero_bands(&p.r, N_C, &mut band);
-        for (col, &(a, b)) in p.r.chunks_exact(N_C).zip(&band) {
-            let (a, b) = (a as usize, b as usize);
-            assert!(col[..a].iter().chain(&col[b..]).all(|&x| x == 0.0));
-            assert!(col[a] != 0.0 && col[b - 1] != 0.0);
+        check(&p.r, &band);
+        // The next problem: the same pattern but for a column grown at its start, one shrunk
+        // at its end, one with a new nonzero outside (a zero at either end of a band is a -0.0),
+        // and a stale band that ran past the rows.
+        let old = band.clone();
+        let grown = (0..N_M)
+            .find(|&i| old[i].0 > 0)
+            .expect("a band below row 0");
+        p.r[grown * N_C + old[grown].0 as usize - 1] = 0.01;
+        let shrunk = (0..N_M)
+            .find(|&i| i != grown && old[i].1 - old[i].0 >= 2)
+            .expect("a band of two rows");
+        p.r[shrunk * N_C + old[shrunk].1 as usize - 1] = -0.0;
+        let outside = (0..N_M)
+            .find(|&i| i != grown && i != shrunk && old[i].1 + 1 < N_C as u32)
+            .expect("a band ending two rows early");
+        p.r[outside * N_C + N_C - 1] = -0.02;
+        let stale = (0..N_M)
+            .find(|&i| ![grown, shrunk, outside].contains(&i))
+            .expect("a fourth muscle");
+        band[stale] = (0, N_C as u32 + 3);
+        nonzero_bands(&p.r, N_C, &mut band);
+        check(&p.r, &band);
+        let mut fresh = vec![(0, 0); N_M];
+        nonzero_bands(&p.r, N_C, &mut fresh);
+        assert_eq!(band, fresh);
+        for i in [grown, shrunk, outside] {
+            assert_ne!(band[i], old[i], "muscle {i}");
         }
     }
 
