@@ -314,19 +314,20 @@ impl Problem {
     }
 }
 
-/// Whether every value is finite: x·0 is 0 for finite x and NaN for NaN or ±∞, so the sum of
-/// those products is finite exactly when every value is. Eight independent partial sums let the
-/// compiler vectorise the loop, and no branch per value is needed.
+/// Whether every value is finite, or false (then [`Problem::validate`] searches for the
+/// culprit): a NaN or ±∞ makes a sum NaN or infinite, and so does only an overflow of finite
+/// values, which the search then clears. Eight independent partial sums let the compiler
+/// vectorise the loop, and no branch per value is needed.
 fn all_finite(values: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let (chunks, rest) = values.as_chunks::<8>();
     for chunk in chunks {
         for (a, x) in acc.iter_mut().zip(chunk) {
-            *a += x * 0.0;
+            *a += x;
         }
     }
     for x in rest {
-        acc[0] += x * 0.0;
+        acc[0] += x;
     }
     acc.iter().sum::<f64>().is_finite()
 }
@@ -571,4 +572,30 @@ fn objective(
         j += 0.5 * w[i] * x * x;
     }
     j + reserve.iter().map(|r| 0.5 * w_res * r * r).sum::<f64>()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Finite values whose sum overflows fail the fast check but pass validation; a NaN or an
+    /// infinity anywhere is named.
+    #[test]
+    fn validation_tells_overflowing_sums_from_values_that_are_not_finite() {
+        let mut p = Problem::new(3, 20);
+        p.f_max.fill(100.0);
+        p.moment_arms.fill(1.5e308);
+        assert!(!all_finite(p.moment_arms.as_slice()));
+        assert_eq!(p.validate(3, 20), Ok(()));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut q = p.clone();
+            q.moment_arms[(2, 17)] = bad;
+            match q.validate(3, 20) {
+                Err(LoadSharingError::NotFinite { what, index, .. }) => {
+                    assert_eq!((what, index), ("moment_arms", 17 * 3 + 2));
+                }
+                other => panic!("{bad}: {other:?}"),
+            }
+        }
+    }
 }

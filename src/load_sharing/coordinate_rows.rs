@@ -94,9 +94,20 @@ impl CoordinateSharing {
             let p = self.sharing.problem_mut();
             for (row, &r) in self.rows.iter().enumerate() {
                 p.tau[row] = required[r];
-                // Row `row` of R is column r of the muscles' reduced moment arms (one checked
-                // strided copy rather than an indexed, bounds-checked store per muscle).
-                p.moment_arms.row_mut(row).tr_copy_from(&arms.column(r));
+            }
+            // Row `row` of R is column rows[row] of the muscles' reduced moment arms.
+            let n_muscles = bounds.len();
+            let r = p.moment_arms.as_mut_slice();
+            match self.rows.len() {
+                6 => transpose_rows::<6>(arms.as_slice(), n_muscles, &self.rows, r),
+                24 => transpose_rows::<24>(arms.as_slice(), n_muscles, &self.rows, r),
+                _ => {
+                    for (row, &c) in self.rows.iter().enumerate() {
+                        // One checked strided copy rather than an indexed, bounds-checked
+                        // store per muscle.
+                        p.moment_arms.row_mut(row).tr_copy_from(&arms.column(c));
+                    }
+                }
             }
             let f_min = p.f_min.as_mut_slice().iter_mut();
             for ((lo, hi), b) in f_min.zip(p.f_max.as_mut_slice()).zip(bounds) {
@@ -203,4 +214,75 @@ fn muscle_torque_fixed<const N: usize>(r: &[f64], force: &[f64], out: &mut [f64]
         }
     }
     out.copy_from_slice(&acc);
+}
+
+/// R (N × n_muscles, column-major) from the columns `rows` of the arms (n_muscles × n_reduced,
+/// column-major), by blocks of two rows and two muscles, with the row indices known to be below
+/// N: four values per turn of the loop and no bounds checks, where nalgebra's strided copy of
+/// each row pays its iterator per value (5.3 k against 6.6 k instructions at N = 24). N is even;
+/// an odd number of muscles leaves one column, copied by itself.
+fn transpose_rows<const N: usize>(arms: &[f64], n_muscles: usize, rows: &[usize], r: &mut [f64]) {
+    let rows: &[usize; N] = rows.try_into().expect("N rows");
+    let (row_pairs, _) = rows.as_chunks::<2>();
+    let (columns, _) = r.as_chunks_mut::<N>();
+    let (column_pairs, last) = columns[..n_muscles].as_chunks_mut::<2>();
+    for (p, &[r0, r1]) in row_pairs.iter().enumerate() {
+        let a = &arms[r0 * n_muscles..][..n_muscles];
+        let b = &arms[r1 * n_muscles..][..n_muscles];
+        let (a_pairs, a_last) = a.as_chunks::<2>();
+        let (b_pairs, b_last) = b.as_chunks::<2>();
+        for ((out, x), y) in column_pairs.iter_mut().zip(a_pairs).zip(b_pairs) {
+            out[0][2 * p] = x[0];
+            out[0][2 * p + 1] = y[0];
+            out[1][2 * p] = x[1];
+            out[1][2 * p + 1] = y[1];
+        }
+        for ((out, x), y) in last.iter_mut().zip(a_last).zip(b_last) {
+            out[2 * p] = *x;
+            out[2 * p + 1] = *y;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked transpose and the muscle-by-muscle R·F give what the row-by-row loops give,
+    /// for both unrolled sizes and an odd number of muscles.
+    #[test]
+    fn blocked_copy_and_torque_match_the_row_by_row_loops() {
+        let (n_muscles, n_reduced) = (7, 30);
+        let arms = DMatrix::from_fn(n_muscles, n_reduced, |m, c| {
+            ((m * 31 + c * 17) % 23) as f64 / 7.0 - 1.5
+        });
+        let force: Vec<f64> = (0..n_muscles).map(|m| 10.0 + 3.3 * m as f64).collect();
+        for n in [6, 24] {
+            let rows: Vec<usize> = (0..n).map(|k| (5 * k + 2) % n_reduced).collect();
+            let mut expected = DMatrix::zeros(n, n_muscles);
+            for (row, &c) in rows.iter().enumerate() {
+                expected.row_mut(row).tr_copy_from(&arms.column(c));
+            }
+            let mut r = DMatrix::zeros(n, n_muscles);
+            match n {
+                6 => transpose_rows::<6>(arms.as_slice(), n_muscles, &rows, r.as_mut_slice()),
+                _ => transpose_rows::<24>(arms.as_slice(), n_muscles, &rows, r.as_mut_slice()),
+            }
+            assert_eq!(r, expected, "n = {n}");
+            let mut torque = vec![0.0; n];
+            muscle_torque(r.as_slice(), &force, &mut torque);
+            for (row, &c) in rows.iter().enumerate() {
+                let by_row = arms
+                    .column(c)
+                    .iter()
+                    .zip(&force)
+                    .fold(0.0, |t, (a, f)| t + a * f);
+                assert_eq!(
+                    torque[row].to_bits(),
+                    by_row.to_bits(),
+                    "n = {n}, row {row}"
+                );
+            }
+        }
+    }
 }

@@ -36,7 +36,7 @@ pub(crate) const UNROLLED_ROWS: usize = 12;
 /// column-major) is exactly zero (`0..0` for a zero column). `band` holds the last problem's
 /// bands: from one step to the next a muscle's moment arms keep their zero pattern, and
 /// checking that a band still fits (nonzero ends, only zeros outside, without a branch per
-/// entry) costs half of searching for it.
+/// entry) costs less than searching for it.
 pub(crate) fn nonzero_bands(r: &[f64], n_c: usize, band: &mut [(u32, u32)]) {
     for (b, col) in band.iter_mut().zip(r.chunks_exact(n_c)) {
         let (start, end) = (b.0 as usize, b.1 as usize);
@@ -55,10 +55,10 @@ pub(crate) fn nonzero_bands(r: &[f64], n_c: usize, band: &mut [(u32, u32)]) {
     }
 }
 
-/// Whether every value is ±0: the bits but the sign ORed together (a reduction the compiler
-/// vectorises, unlike a search that stops at the first nonzero).
+/// Whether every value is ±0: the bits ORed together, the sign dropped at the end (a
+/// reduction without a branch per value, unlike a search that stops at the first nonzero).
 fn all_zero(x: &[f64]) -> bool {
-    x.iter().fold(0u64, |m, v| m | (v.to_bits() << 1)) == 0
+    x.iter().fold(0u64, |m, v| m | v.to_bits()) << 1 == 0
 }
 
 /// Column `col` of muscle `i` cut to its band, with the band's first row.
