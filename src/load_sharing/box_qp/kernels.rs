@@ -8,6 +8,8 @@
 //! matrix costs Σ kᵢ(kᵢ+1)/2 rather than n_muscle·N(N+1)/2 (7.9 k against 21.6 k updates).
 //! Skipping exact zeros leaves every sum as it was: adding ±0 changes a nonzero sum not at all and
 //! a zero one at most in its sign (a column that is zero throughout, which no neck muscle has).
+//! So do the 24-row kernels' torques of fixed forces, which skip a force that is exactly zero
+//! (the min–max problem's forces at their lower bound, a third of the neck's muscles).
 
 use super::band::{self, by_band_length};
 use super::{Bound, BoxQpData, dot};
@@ -428,7 +430,7 @@ fn upper_dynamic(c: &Capped, state: &[Bound], v: &mut [f64]) -> f64 {
 pub(crate) fn shifted_torque(r: &[f64], tau: &[f64], f_min: &[f64], out: &mut [f64]) {
     match tau.len() {
         // The same sums over whole columns: at 24 rows the fixed loop bounds take half the
-        // instructions.
+        // instructions (and fewer than over each muscle's band, tried).
         24 => shifted_fixed::<24>(r, tau, f_min, out),
         n => by_size!(n, shifted_fixed, shifted_dynamic, (r, tau, f_min, out)),
     }
@@ -531,7 +533,8 @@ fn fixed_rhs_banded<const N: usize>(
     let mut acc: [f64; N] = d.tau.try_into().expect("τ has n_coord entries");
     let muscles = cols.iter().zip(state).zip(force).zip(d.band);
     for (((col, s), &f), &(a0, b0)) in muscles {
-        if *s != Bound::Free {
+        // A force fixed at zero (the min–max problem's lower bounds) subtracts only zeros.
+        if *s != Bound::Free && f != 0.0 {
             let (a0, b0) = (a0 as usize, b0 as usize);
             by_band_length!(b0 - a0, L => band::sub_scaled::<L>(&mut acc[a0..], &col[a0..], f), _ => {
                 for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
@@ -551,7 +554,7 @@ fn fixed_rhs_dynamic(d: &BoxQpData, state: &[Bound], force: &[f64], rhs: &mut [f
             .zip(force)
             .enumerate()
     {
-        if *s != Bound::Free {
+        if *s != Bound::Free && f != 0.0 {
             let (a0, col) = banded(d, i, col);
             for (r, a) in rhs[a0..].iter_mut().zip(col) {
                 *r -= a * f;
@@ -694,6 +697,9 @@ fn answer_banded<const N: usize>(
             force[i] = x.clamp(d.lo[i], d.hi[i]);
         }
         let f = force[i];
+        if f == 0.0 {
+            continue;
+        }
         by_band_length!(b0 - a0, L => band::sub_scaled::<L>(&mut acc[a0..], &col[a0..], f), _ => {
             for (r, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
                 *r -= a * f;
@@ -724,8 +730,10 @@ fn answer_dynamic(
             force[i] = x.clamp(d.lo[i], d.hi[i]);
         }
         let f = force[i];
-        for (r, a) in reserve[a0..].iter_mut().zip(col) {
-            *r -= a * f;
+        if f != 0.0 {
+            for (r, a) in reserve[a0..].iter_mut().zip(col) {
+                *r -= a * f;
+            }
         }
     }
     outside
@@ -773,7 +781,13 @@ mod tests {
             }
         }
         let w: Vec<f64> = (0..N_M).map(|_| 1e-4 * (0.5 + next())).collect();
-        let lo: Vec<f64> = (0..N_M).map(|_| 10.0 * next()).collect();
+        // Every fourth lower bound zero, as the min–max problem's shifted bounds all are.
+        let lo: Vec<f64> = (0..N_M)
+            .map(|i| {
+                let x = 10.0 * next();
+                if i % 4 == 0 { 0.0 } else { x }
+            })
+            .collect();
         Banded {
             r,
             tau: (0..N_C).map(|_| 20.0 * (next() - 0.5)).collect(),
