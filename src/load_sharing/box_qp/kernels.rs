@@ -301,12 +301,50 @@ pub(super) fn capped_terms(
     force: &[f64],
     v: &mut [f64],
 ) -> (f64, f64, f64) {
-    by_size!(
-        v.len(),
-        capped_fixed,
-        capped_dynamic,
-        (c, u, state, force, v)
-    )
+    match v.len() {
+        24 => capped_banded::<24>(c, u, state, force, v),
+        n => by_size!(n, capped_fixed, capped_dynamic, (c, u, state, force, v)),
+    }
+}
+
+/// [`capped_dynamic`]'s sums, in the same order, with v in a local array (as
+/// [`newton_banded`]).
+fn capped_banded<const N: usize>(
+    c: &Capped,
+    u: &[f64],
+    state: &[Bound],
+    force: &[f64],
+    v: &mut [f64],
+) -> (f64, f64, f64) {
+    let (cols, _) = c.r.as_chunks::<N>();
+    let (mut slope, mut curvature, mut effort) = (c.kappa, 0.0, 0.0f64);
+    let mut acc = [0.0f64; N];
+    let muscles = cols
+        .iter()
+        .zip(c.band)
+        .zip(c.range.iter().zip(c.w.iter().zip(c.hi)))
+        .zip(u.iter().zip(state.iter().zip(force)));
+    for (((col, &(a0, b0)), (&dr, (&w, &hi))), (&ui, (&s, &f))) in muscles {
+        if dr <= 0.0 {
+            continue;
+        }
+        if c.with_effort {
+            effort = effort.max(f / dr);
+        }
+        let mu = ui - w * hi;
+        if is_capped(s, f, hi, mu) {
+            slope -= mu * dr;
+            curvature += w * dr * dr;
+            let (a0, b0) = (a0 as usize, b0 as usize);
+            by_band_length!(b0 - a0, L => band::add_scaled::<L>(&mut acc[a0..], &col[a0..], dr), _ => {
+                for (vj, a) in acc[a0..b0].iter_mut().zip(&col[a0..b0]) {
+                    *vj += a * dr;
+                }
+            });
+        }
+    }
+    v.copy_from_slice(&acc);
+    (slope, curvature, effort)
 }
 
 /// Whether muscle i counts as capped: at the cap with the gradient pushing up (also when t = 0
@@ -993,6 +1031,14 @@ mod tests {
                 with_effort: true,
             };
             let (slope, curvature, effort) = capped_terms(&c, &u, &state, &force, &mut v_capped);
+            // N_C = 24 takes the local-array form; the run-time-size one gives the same bits.
+            let mut v_dynamic = vec![0.0; N_C];
+            let scalars_dynamic = capped_dynamic(&c, &u, &state, &force, &mut v_dynamic);
+            assert_eq!(bits(&v_capped), bits(&v_dynamic));
+            assert_eq!(
+                bits(&[slope, curvature, effort]),
+                bits(&[scalars_dynamic.0, scalars_dynamic.1, scalars_dynamic.2])
+            );
             let scalars = [v.dual, v.grad_norm, outside, slope, curvature, effort];
             (
                 state,
