@@ -14,8 +14,12 @@
 //! `cargo bench --bench fmi_step [-- --blocks 40 --block 20 --g 7.5 --posture look-ahead]`
 //! (package the FMU first: `cargo run --release -p fmu-build`).
 
+#[path = "common/args.rs"]
+mod args;
 #[path = "common/context.rs"]
 mod context;
+
+use args::arg;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -31,17 +35,6 @@ use fmi::traits::{FmiImport, FmiInstance};
 
 /// Communication step (s).
 const H: f64 = 0.01;
-
-fn arg<T: std::str::FromStr>(name: &str, default: T) -> T {
-    let args: Vec<String> = std::env::args().collect();
-    match args.iter().position(|a| a == name) {
-        None => default,
-        Some(i) => match args.get(i + 1).map(|v| v.parse()) {
-            Some(Ok(v)) => v,
-            _ => panic!("{name}: expected a value after it"),
-        },
-    }
-}
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

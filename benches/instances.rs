@@ -9,8 +9,12 @@
 //!
 //! `cargo bench --bench instances [-- --instances 8 --steps 2000]`
 
+#[path = "common/args.rs"]
+mod args;
 #[path = "common/context.rs"]
 mod context;
+
+use args::arg;
 
 use std::time::Instant;
 
@@ -29,15 +33,6 @@ fn resident_bytes() -> f64 {
         .and_then(|p| p.parse().ok())
         .unwrap_or(f64::NAN);
     pages * 4096.0
-}
-
-fn arg(name: &str, default: usize) -> usize {
-    let args: Vec<String> = std::env::args().collect();
-    args.iter()
-        .position(|a| a == name)
-        .and_then(|i| args.get(i + 1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
 }
 
 fn simulator(neck: &Model, shared: Option<&PilotModel>) -> Simulator {

@@ -19,8 +19,12 @@ use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
+#[path = "common/args.rs"]
+mod args;
 #[path = "common/context.rs"]
 mod context;
+
+use args::arg;
 
 use aviator_neck::model::Model;
 use aviator_neck::model::osim::read_osim_file;
@@ -29,20 +33,6 @@ use aviator_neck::model::pilot::{Helmet, PosturePreset};
 use aviator_neck::scenario::GProfile;
 use aviator_neck::sim::Parameters;
 use aviator_neck::study::{StudyConfig, run_study};
-
-fn arg<T: std::str::FromStr>(name: &str, default: T) -> T {
-    let args: Vec<String> = std::env::args().collect();
-    match args.iter().position(|a| a == name) {
-        None => default,
-        Some(i) => match args.get(i + 1).map(|v| v.parse()) {
-            Some(Ok(v)) => v,
-            _ => {
-                eprintln!("study bench: {name} needs a value of its type");
-                std::process::exit(2);
-            }
-        },
-    }
-}
 
 fn flag(name: &str) -> bool {
     std::env::args().any(|a| a == name)
