@@ -27,6 +27,20 @@ fn settings(criterion: Criterion) -> Settings {
     }
 }
 
+/// Two fast solvers (to be started warm and cold) and the Clarabel reference, for the
+/// six-coordinate neck problem with rested forces `f0`.
+fn warm_cold_and_clarabel(f0: &[f64], s: Settings) -> (FastSolver, FastSolver, ClarabelSolver) {
+    let clarabel = Settings {
+        solver: SolverKind::Clarabel,
+        ..s
+    };
+    (
+        FastSolver::new(6, f0, s).unwrap(),
+        FastSolver::new(6, f0, s).unwrap(),
+        ClarabelSolver::new(6, f0, clarabel).unwrap(),
+    )
+}
+
 #[test]
 fn every_criterion_agrees_on_feasible_and_excessive_neck_problems() {
     for n_c in [6, 9] {
@@ -96,23 +110,9 @@ fn a_warm_started_sequence_matches_clarabel_and_cold_starts_bit_for_bit() {
     for criterion in CRITERIA {
         let (base, f0) = neck_problem(6, Demand::Feasible, 7);
         let s = settings(criterion);
-        let mut warm = FastSolver::new(6, &f0, s).unwrap();
-        let mut cold = FastSolver::new(6, &f0, s).unwrap();
-        let mut clarabel = ClarabelSolver::new(
-            6,
-            &f0,
-            Settings {
-                solver: SolverKind::Clarabel,
-                ..s
-            },
-        )
-        .unwrap();
+        let (mut warm, mut cold, mut clarabel) = warm_cold_and_clarabel(&f0, s);
         let mut p = base.clone();
-        let (mut a, mut b, mut c) = (
-            Solution::new(6, 72),
-            Solution::new(6, 72),
-            Solution::new(6, 72),
-        );
+        let [mut a, mut b, mut c] = [(); 3].map(|_| Solution::new(6, 72));
         let (mut warm_iterations, mut cold_iterations) = (0, 0);
         for k in (0..2000).step_by(10) {
             sequence_step(&base, k, &mut p);
@@ -153,23 +153,9 @@ fn a_warm_started_sequence_matches_clarabel_and_cold_starts_bit_for_bit() {
 fn interior_min_max_finishes_from_the_warm_working_set_bit_for_bit() {
     let (base, f0) = neck_problem(6, Demand::Feasible, 7);
     let s = settings(Criterion::MinMaxEffort);
-    let mut warm = FastSolver::new(6, &f0, s).unwrap();
-    let mut cold = FastSolver::new(6, &f0, s).unwrap();
-    let mut clarabel = ClarabelSolver::new(
-        6,
-        &f0,
-        Settings {
-            solver: SolverKind::Clarabel,
-            ..s
-        },
-    )
-    .unwrap();
+    let (mut warm, mut cold, mut clarabel) = warm_cold_and_clarabel(&f0, s);
     let mut p = base.clone();
-    let (mut a, mut b, mut c) = (
-        Solution::new(6, 72),
-        Solution::new(6, 72),
-        Solution::new(6, 72),
-    );
+    let [mut a, mut b, mut c] = [(); 3].map(|_| Solution::new(6, 72));
     let mut from_working_set = 0;
     let steps = 600;
     for k in 0..steps {
