@@ -7,7 +7,14 @@
 //! `cargo bench --bench step_stages` (`-- --steps N` to change the number of timed steps;
 //! `-- --no-opensim` to skip the peer; `-- --only look-ahead|check-6|independent` to run one
 //! mode, as for counting its instructions under callgrind).
+//!
+//! The whole step is timed twice, untimed by stage: one 1 ms `advance` per step, so that every
+//! step's outputs are read (the joint reactions and net loads computed each step), and 10 ms
+//! `advance`s, as the FMU's `fmi2DoStep` runs them in the main job, where the outputs are
+//! computed once per communication step.
 
+#[path = "common/args.rs"]
+mod args;
 #[path = "common/context.rs"]
 mod context;
 
@@ -27,10 +34,60 @@ fn model_path() -> PathBuf {
 /// Steps per timed block of the untimed run.
 const BLOCK: u64 = 500;
 
-/// Time per internal step, untimed (the FMU's path), as the median and the best of blocks of
-/// [`BLOCK`] steps (s) (this VM's clock rate and neighbours vary from block to block; the best
-/// block is the least disturbed); and the stage split over `steps` timed steps.
-fn measure(preset: PosturePreset, coupling: CouplingMode, steps: u64) -> (f64, f64, StageTimes) {
+/// The median and the best of the time per internal step over blocks of [`BLOCK`] steps (s),
+/// advancing by `interval` (s) at a time (this VM's clock rate and neighbours vary from block to
+/// block; the best block is the least disturbed).
+#[derive(Clone, Copy)]
+struct Untimed {
+    median: f64,
+    best: f64,
+}
+
+impl Untimed {
+    fn run(sim: &mut Simulator, interval: f64, steps: u64) -> Self {
+        let per_block = (BLOCK as f64 * sim_step(sim) / interval).round() as u64;
+        let mut blocks = Vec::new();
+        for _ in 0..steps.div_ceil(BLOCK) {
+            let start = Instant::now();
+            for _ in 0..per_block {
+                sim.advance(interval).expect("step");
+            }
+            blocks.push(start.elapsed().as_secs_f64() / BLOCK as f64);
+        }
+        blocks.sort_by(f64::total_cmp);
+        Untimed {
+            median: blocks[blocks.len() / 2],
+            best: blocks[0],
+        }
+    }
+
+    fn print(&self, what: &str) {
+        println!(
+            "  whole step, untimed, {what}: median {:.2} µs, best {:.2} µs (blocks of {BLOCK} \
+             steps); real-time factor at 1 kHz: {:.1}× (median), {:.1}× (best)",
+            self.median * 1e6,
+            self.best * 1e6,
+            1e-3 / self.median,
+            1e-3 / self.best
+        );
+    }
+}
+
+/// The internal step (s) of `sim`.
+fn sim_step(sim: &Simulator) -> f64 {
+    sim.parameters().internal_step
+}
+
+/// The communication step of the main job (s): `examples/acm_study.rs`'s default `--step`.
+const COMMUNICATION_STEP: f64 = 0.01;
+
+/// The whole step untimed by stage, outputs read every step and every [`COMMUNICATION_STEP`];
+/// and the stage split over `steps` timed steps.
+fn measure(
+    preset: PosturePreset,
+    coupling: CouplingMode,
+    steps: u64,
+) -> (Untimed, Untimed, StageTimes) {
     let neck = aviator_neck::model::osim::read_osim_file(&model_path()).expect("HYOID model");
     let params = Parameters {
         posture: preset,
@@ -43,21 +100,13 @@ fn measure(preset: PosturePreset, coupling: CouplingMode, steps: u64) -> (f64, f
     inputs.load_factor.z = -7.5;
     sim.set_inputs(inputs).expect("inputs");
     sim.advance(0.2).expect("settle");
-    let mut blocks = Vec::new();
-    for _ in 0..steps.div_ceil(BLOCK) {
-        let start = Instant::now();
-        for _ in 0..BLOCK {
-            sim.advance(h).expect("step");
-        }
-        blocks.push(start.elapsed().as_secs_f64() / BLOCK as f64);
-    }
-    blocks.sort_by(f64::total_cmp);
-    let (median, best) = (blocks[blocks.len() / 2], blocks[0]);
+    let every_step = Untimed::run(&mut sim, h, steps);
+    let communication = Untimed::run(&mut sim, COMMUNICATION_STEP, steps);
     let mut times = StageTimes::default();
     for _ in 0..steps {
         sim.advance_timed(h, &mut times).expect("step");
     }
-    (median, best, times)
+    (every_step, communication, times)
 }
 
 /// OpenSim's static optimisation cost per frame (s), from `benches/opensim_so.py` (the slope
@@ -93,21 +142,12 @@ fn opensim_so_per_frame() -> Result<f64, String> {
 
 fn main() {
     println!("{}", context::banner("step_stages"));
-    let args: Vec<String> = std::env::args().collect();
-    let steps = args
-        .iter()
-        .position(|a| a == "--steps")
-        .and_then(|i| args.get(i + 1))
-        .map_or(5000, |s| s.parse().expect("--steps N"));
-    let with_opensim = !args.iter().any(|a| a == "--no-opensim");
-    let only = args
-        .iter()
-        .position(|a| a == "--only")
-        .map(|i| args.get(i + 1).map_or("", String::as_str));
-    if let Some(o) = only
-        && !["look-ahead", "check-6", "independent"].contains(&o)
-    {
-        panic!("--only {o}: expected look-ahead, check-6 or independent");
+    let steps: u64 = args::arg("--steps", 5000);
+    let with_opensim = !std::env::args().any(|a| a == "--no-opensim");
+    let only: String = args::arg("--only", String::new());
+    if !["", "look-ahead", "check-6", "independent"].contains(&only.as_str()) {
+        eprintln!("bench: --only {only}: expected look-ahead, check-6 or independent");
+        std::process::exit(2);
     }
     let mut per_step = Vec::new();
     for (key, preset, coupling, label) in [
@@ -130,10 +170,10 @@ fn main() {
             "look-ahead, 24 independent rotations (Zhou)",
         ),
     ] {
-        if only.is_some_and(|o| o != key) {
+        if !only.is_empty() && only != key {
             continue;
         }
-        let (untimed, best, times) = measure(preset, coupling, steps);
+        let (every_step, communication, times) = measure(preset, coupling, steps);
         let total: f64 = times.seconds.iter().sum::<f64>() / times.steps as f64;
         println!("\n{label}, 7.5 G, {steps} steps of 1 ms:");
         println!("  {:<32} {:>9} {:>7}", "stage", "µs/step", "share");
@@ -145,28 +185,31 @@ fn main() {
             );
         }
         println!("  {:<32} {:>9.2}", "sum of stages", total * 1e6);
-        println!(
-            "  whole step, untimed: median {:.2} µs, best {:.2} µs (blocks of {BLOCK} steps); \
-             real-time factor at 1 kHz: {:.1}× (median), {:.1}× (best)",
-            untimed * 1e6,
-            best * 1e6,
-            1e-3 / untimed,
-            1e-3 / best
-        );
+        every_step.print("outputs every step");
+        communication.print(&format!(
+            "outputs every {:.0} ms (the main job's doStep)",
+            COMMUNICATION_STEP * 1e3
+        ));
         if coupling == CouplingMode::Coupled {
-            per_step.push(untimed);
+            per_step.push((every_step.median, communication.median));
         }
     }
     if with_opensim && !per_step.is_empty() {
         match opensim_so_per_frame() {
             Ok(so) => {
-                let ours = per_step.iter().cloned().fold(0.0, f64::max);
+                let slowest =
+                    |f: fn(&(f64, f64)) -> f64| per_step.iter().map(f).fold(0.0, f64::max);
+                let (ours, ours_comm) = (slowest(|p| p.0), slowest(|p| p.1));
                 println!(
                     "\nOpenSim 4.6 StaticOptimization: {:.1} ms/frame; one whole step here \
-                     (slower posture, median) {:.2} µs: {:.0}× faster per frame",
+                     (slower posture, median) {:.2} µs with outputs every step: {:.0}× faster \
+                     per frame; {:.2} µs in {:.0} ms doSteps: {:.0}×",
                     so * 1e3,
                     ours * 1e6,
-                    so / ours
+                    so / ours,
+                    ours_comm * 1e6,
+                    COMMUNICATION_STEP * 1e3,
+                    so / ours_comm
                 );
             }
             Err(e) => println!("\nOpenSim peer not run: {e}"),
