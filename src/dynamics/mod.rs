@@ -39,7 +39,9 @@ pub use forward::ReducedDynamics;
 pub use generalized::generalized_forces;
 pub use integrate::semi_implicit_euler;
 pub use kinematics::{forward_kinematics, forward_kinematics_positions};
-pub use reactions::{FreeForces, JointReaction, SpinalLoad, joint_reactions};
+pub use reactions::{
+    FreeForces, JointReaction, SpinalLoad, joint_forces, joint_reactions, reaction_of,
+};
 pub use required::{RequiredForces, required_forces};
 pub use rnea::rnea;
 pub use workspace::DynamicsWorkspace;

@@ -100,6 +100,27 @@ pub fn joint_reactions(
     out: &mut [JointReaction],
 ) -> Result<(), DynamicsError> {
     check_len("reactions", out.len(), ws.joints.len())?;
+    joint_forces(model, q, qd, qdd, base, f_ext, free, ws, tau_scratch)?;
+    for (j, r) in out.iter_mut().enumerate() {
+        *r = reaction_of(ws, j);
+    }
+    Ok(())
+}
+
+/// The joint forces of [`joint_reactions`] in the workspace, without the reactions, for a caller
+/// that reads [`reaction_of`] only at the joints it reports (the simulator's cervical levels).
+#[allow(clippy::too_many_arguments)]
+pub fn joint_forces(
+    model: &Model,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    base: &BaseMotion,
+    f_ext: Option<&[SpatialForce]>,
+    free: FreeForces,
+    ws: &mut DynamicsWorkspace,
+    tau_scratch: &mut [f64],
+) -> Result<(), DynamicsError> {
     check_inputs(model, ws, [q, qd, qdd, tau_scratch], f_ext)?;
     // Recomputes the kinematics (and so clears the wrench-free forces) if (q, q̇) changed.
     ensure_velocities(ws, q, qd);
@@ -113,9 +134,6 @@ pub fn joint_reactions(
         FreeForces::Recompute => rnea_core(ws, qdd, base, f_ext, tau_scratch),
     }
     ws.reactions_superposed = free == FreeForces::Reuse;
-    for (j, r) in out.iter_mut().enumerate() {
-        *r = reaction_of(ws, j);
-    }
     Ok(())
 }
 

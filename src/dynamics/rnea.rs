@@ -156,10 +156,20 @@ pub(crate) fn rnea_superposed(
         subtree_wrench,
         ..
     } = ws;
-    match f_ext {
-        Some(fe) => subtree_wrench.copy_from_slice(fe),
-        None => subtree_wrench.fill(SpatialForce::zero()),
-    }
+    let Some(fe) = f_ext else {
+        // No wrenches: the joint forces are the wrench-free ones.
+        joint_force.copy_from_slice(free_joint_force);
+        for (joint, (k, f)) in joints
+            .iter()
+            .zip(joint_kinematics.iter().zip(joint_force.iter()))
+        {
+            for (d, &coord) in joint.coordinates.iter().enumerate() {
+                tau[coord] = k.s[d].dot(f);
+            }
+        }
+        return;
+    };
+    subtree_wrench.copy_from_slice(fe);
     // Reverse topological order: every descendant of joint j's child has been added to its
     // subtree sum before j is reached.
     for j in (0..joints.len()).rev() {

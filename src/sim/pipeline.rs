@@ -15,7 +15,7 @@ use crate::control::PdController;
 use crate::dynamics::kinematics::ensure_positions;
 use crate::dynamics::{
     BaseMotion, CoordinateLimits, Coupling, CouplingMode, DynamicsWorkspace, FreeForces,
-    JointReaction, ReducedDynamics, RequiredForces, joint_reactions, required_forces,
+    ReducedDynamics, RequiredForces, joint_forces, reaction_of, required_forces,
     semi_implicit_euler, stable_frequency,
 };
 use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
@@ -261,7 +261,6 @@ impl Pipeline {
             .ok_or_else(|| SimError::Model("the model has no body \"skull\"".into()))?;
 
         let n = model.coordinates.len();
-        let nj = model.joints.len();
         let nb = model.bodies.len();
         let mut pipe = Pipeline {
             body: Body {
@@ -322,8 +321,6 @@ impl Pipeline {
             loads: Loads {
                 wrench: vec![SpatialForce::zero(); nb],
                 tau_full: vec![0.0; n],
-                reactions: vec![JointReaction::default(); nj],
-                net_reactions: vec![JointReaction::default(); nj],
                 level_joints,
             },
             failure: params.failure,
@@ -793,9 +790,6 @@ impl Motion {
 struct Loads {
     wrench: Vec<SpatialForce>,
     tau_full: Vec<f64>,
-    reactions: Vec<JointReaction>,
-    /// Net intersegmental loads: the joint reactions with no force element applied.
-    net_reactions: Vec<JointReaction>,
     /// Joint index of each cervical level, in [`CERVICAL_LEVELS`] order.
     level_joints: [usize; CERVICAL_LEVELS.len()],
 }
@@ -826,7 +820,7 @@ impl Loads {
         paths
             .add_muscle_wrenches(forces, &mut self.wrench)
             .map_err(path(Stage::JointReactions))?;
-        joint_reactions(
+        joint_forces(
             model,
             &body.q,
             &body.qd,
@@ -836,12 +830,12 @@ impl Loads {
             free,
             &mut body.dws,
             &mut self.tau_full,
-            &mut self.reactions,
         )
         .map_err(dynamics(Stage::JointReactions))?;
+        let reactions = self.level_joints.map(|j| reaction_of(&body.dws, j));
         // The net intersegmental loads: the same motion with no force element applied (after
         // the reactions, so that those keep reusing stage 3's wrench-free joint forces).
-        joint_reactions(
+        joint_forces(
             model,
             &body.q,
             &body.qd,
@@ -851,11 +845,10 @@ impl Loads {
             free,
             &mut body.dws,
             &mut self.tau_full,
-            &mut self.net_reactions,
         )
         .map_err(dynamics(Stage::NetLoads))?;
-        for (k, &j) in self.level_joints.iter().enumerate() {
-            let (r, n) = (&self.reactions[j], &self.net_reactions[j]);
+        for (k, (&j, r)) in self.level_joints.iter().zip(&reactions).enumerate() {
+            let n = reaction_of(&body.dws, j);
             out.set_vector(Output::LevelReactionForce, k, &r.force_in_parent);
             out.set_vector(Output::LevelReactionMoment, k, &r.moment_in_parent);
             out.set_vector(Output::LevelNetForce, k, &n.force_in_parent);
