@@ -114,14 +114,20 @@ struct ReducedMap {
     body_columns_start: Vec<usize>,
 }
 
-/// `entries[entry] = entries[from] (or 0) + Σ S_d v` over `terms[terms]`, S of `joint`.
-#[derive(Debug, Clone)]
+/// `entries[i] = entries[from] (or 0) + Σ S_d v` over `terms[first..end]`, S of `joint`, for
+/// the i-th update. u32 fields (16 bytes, a quarter of a cache line) because the pass reads all
+/// of them every step.
+#[derive(Debug, Clone, Copy)]
 struct EntryUpdate {
-    entry: usize,
-    from: Option<usize>,
-    joint: usize,
-    terms: std::ops::Range<usize>,
+    /// The parent's entry, or [`NO_ENTRY`] while the column is structurally zero above.
+    from: u32,
+    joint: u32,
+    first: u32,
+    end: u32,
 }
+
+/// [`EntryUpdate::from`] of a column that starts at this joint.
+const NO_ENTRY: u32 = u32::MAX;
 
 impl ReducedMap {
     fn new(dws: &DynamicsWorkspace, cp: &Coupling, nc: usize) -> Self {
@@ -156,10 +162,10 @@ impl ReducedMap {
                 );
                 let entry = updates.len();
                 updates.push(EntryUpdate {
-                    entry,
-                    from: column_entry[p][r],
-                    joint: j,
-                    terms: first..terms.len(),
+                    from: column_entry[p][r].map_or(NO_ENTRY, index_u32),
+                    joint: index_u32(j),
+                    first: index_u32(first),
+                    end: index_u32(terms.len()),
                 });
                 column_entry[c][r] = Some(entry);
             }
@@ -194,16 +200,16 @@ impl ReducedMap {
 
     /// Every entry `J_b,r` at the current joint kinematics, by one pass down the tree.
     fn update_jacobians(&mut self, dws: &DynamicsWorkspace) {
-        for u in &self.updates {
-            let mut e = match u.from {
-                Some(f) => self.entries[f],
+        for (i, u) in self.updates.iter().enumerate() {
+            let mut e = match self.entries.get(u.from as usize) {
+                Some(&f) => f,
                 None => SpatialMotion::zero(),
             };
-            let s = &dws.joint_kinematics[u.joint].s_ground;
-            for &(d, v) in &self.terms[u.terms.clone()] {
+            let s = &dws.joint_kinematics[u.joint as usize].s_ground;
+            for &(d, v) in &self.terms[u.first as usize..u.end as usize] {
                 e += s[d] * v;
             }
-            self.entries[u.entry] = e;
+            self.entries[i] = e;
         }
     }
 }
@@ -267,15 +273,35 @@ struct ArmBand {
     rows: std::ops::Range<usize>,
 }
 
+/// What the pass along the paths reads of a muscle (8 bytes, against about 150 of a
+/// [`MuscleModel`], whose lines the pass would otherwise bring into the cache every step).
+#[derive(Debug, Clone, Copy)]
+struct PathSpan {
+    /// First point in the flat point arrays.
+    first: u32,
+    /// Number of points.
+    len: u16,
+    /// [`MuscleModel::conditional`].
+    conditional: bool,
+}
+
 /// Path structure (fixed) and per-state results for every muscle.
 #[derive(Debug, Clone)]
 pub struct PathWorkspace {
     muscles: Vec<MuscleModel>,
+    /// Per muscle, its points as the pass along the paths needs them.
+    spans: Vec<PathSpan>,
     points: Vec<PointModel>,
+    /// Flat slot of each point ([`PointModel::slot`] alone, the one field the pass along the
+    /// paths reads: 4 bytes a point instead of 32).
+    point_slot: Vec<u32>,
     /// The conditional and moving points, flat in muscle and path order.
     special: Vec<SpecialPoint>,
-    /// Every point (flat index, location on its body) grouped by body, in body order.
-    body_points: Vec<(u32, Vector3<f64>)>,
+    /// Every point's flat index, grouped by body, in body order.
+    body_point_index: Vec<u32>,
+    /// The location on its body (m) of each point of `body_point_index`, in the same order (a
+    /// separate array: a pair with the index would pad to 32 bytes).
+    body_point_location: Vec<Vector3<f64>>,
     /// The bodies that carry path points, with how many `body_points` each has.
     point_bodies: Vec<(u32, u32)>,
     /// Body of each slot (flat over muscles).
@@ -554,6 +580,16 @@ impl PathWorkspace {
             }
         }
         let (body_points, point_bodies) = points_by_body(&points);
+        let (body_point_index, body_point_location) = body_points.into_iter().unzip();
+        let spans = muscles
+            .iter()
+            .map(|mm| PathSpan {
+                first: index_u32(mm.first_point),
+                len: u16::try_from(mm.n_points).expect("a path has fewer than 65536 points"),
+                conditional: mm.conditional,
+            })
+            .collect();
+        let point_slot = points.iter().map(|p| p.slot).collect();
         let slot_partner = pair_muscles(&muscles, &slot_body, &mut products, &mut slot_products);
         let wrapped = if model.wrapping.is_empty() {
             None
@@ -570,9 +606,12 @@ impl PathWorkspace {
             .collect();
         Ok(PathWorkspace {
             muscles,
+            spans,
             points,
+            point_slot,
             special,
-            body_points,
+            body_point_index,
+            body_point_location,
             point_bodies,
             slot_muscle,
             slot_body,
@@ -842,9 +881,12 @@ fn straight_paths(
     ensure_positions(dws, q);
     let PathWorkspace {
         muscles,
+        spans,
         points,
+        point_slot,
         special,
-        body_points,
+        body_point_index,
+        body_point_location,
         point_bodies,
         length,
         lengthening_speed,
@@ -874,14 +916,17 @@ fn straight_paths(
     // The poses as a local slice: otherwise its length and address are reloaded for every point
     // (the stores to the points might, for the compiler, change them).
     let x_ground_body = &dws.x_ground_body[..];
-    let mut rest = &body_points[..];
+    let mut rest = &body_point_index[..];
+    let mut locations = &body_point_location[..];
     for &(b, n) in point_bodies.iter() {
         let (these, later) = rest.split_at(n as usize);
+        let (at, further) = locations.split_at(n as usize);
         rest = later;
+        locations = further;
         // A local copy keeps the pose in registers across the body's points.
         let x = x_ground_body[b as usize];
-        for &(k, location) in these {
-            point_ground[k as usize] = x.transform_point(&location);
+        for (&k, location) in these.iter().zip(at) {
+            point_ground[k as usize] = x.transform_point(location);
         }
     }
     point_active.fill(true);
@@ -905,11 +950,12 @@ fn straight_paths(
     }
     // Lengths, point forces and the slots' unit wrenches, muscle by muscle along each path.
     slot_wrench.fill(SpatialForce::zero());
-    for (mm, l) in muscles.iter().zip(length.iter_mut()) {
-        let pts = mm.first_point..mm.first_point + mm.n_points;
-        if !mm.conditional {
+    for (span, l) in spans.iter().zip(length.iter_mut()) {
+        let first = span.first as usize;
+        let pts = first..first + span.len as usize;
+        if !span.conditional {
             *l = active_path(
-                &points[pts.clone()],
+                &point_slot[pts.clone()],
                 &point_ground[pts.clone()],
                 &mut point_force[pts],
                 slot_wrench,
@@ -917,7 +963,7 @@ fn straight_paths(
             continue;
         }
         *l = path_points(
-            &points[pts.clone()],
+            &point_slot[pts.clone()],
             &point_ground[pts.clone()],
             &point_active[pts.clone()],
             &mut point_force[pts],
@@ -947,7 +993,7 @@ fn straight_paths(
         // grouped by slot so that each wrench is read once; then the moving-point terms. The
         // sums go straight into the matrix, whose bands are zeroed first (the entries outside
         // them are zero from the start and never written).
-        let nm = muscles.len();
+        let nm = spans.len();
         let stored = moment_arm_reduced.as_mut_slice();
         for band in arm_bands.iter() {
             stored[band.reduced * nm..][band.rows.clone()].fill(0.0);
@@ -1110,7 +1156,7 @@ struct WrapStructure<'a> {
 /// point is known, and its wrench is added then, so the slots receive their points in path
 /// order (the same sums as a separate pass would form).
 fn path_points(
-    points: &[PointModel],
+    point_slot: &[u32],
     ground: &[Vector3<f64>],
     active: &[bool],
     force: &mut [Vector3<f64>],
@@ -1135,13 +1181,13 @@ fn path_points(
                 f -= u;
             }
             force[i] = fi;
-            add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+            add_point_force(&mut slots[point_slot[i] as usize], &pi, &fi);
         }
         prev = Some((k, p, f));
     }
     if let Some((i, pi, fi)) = prev {
         force[i] = fi;
-        add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+        add_point_force(&mut slots[point_slot[i] as usize], &pi, &fi);
     }
     total
 }
@@ -1151,14 +1197,14 @@ fn path_points(
 /// `(0 − u_in) + u_out` as there (an absent or degenerate segment's `u` is zero: adding or
 /// subtracting +0 changes no value that path_points forms, which is never −0).
 fn active_path(
-    points: &[PointModel],
+    point_slot: &[u32],
     ground: &[Vector3<f64>],
     force: &mut [Vector3<f64>],
     slots: &mut [SpatialForce],
 ) -> f64 {
     let mut total = 0.0;
     let mut u_in = Vector3::zeros();
-    let n = ground.len().min(points.len()).min(force.len());
+    let n = ground.len().min(point_slot.len()).min(force.len());
     for k in 0..n {
         let p = ground[k];
         let mut u_out = Vector3::zeros();
@@ -1174,7 +1220,7 @@ fn active_path(
         f -= u_in;
         f += u_out;
         force[k] = f;
-        add_point_force(&mut slots[points[k].slot as usize], &p, &f);
+        add_point_force(&mut slots[point_slot[k] as usize], &p, &f);
         u_in = u_out;
     }
     total
