@@ -283,6 +283,9 @@ struct PathSpan {
     len: u16,
     /// [`MuscleModel::conditional`].
     conditional: bool,
+    /// Whether its point forces are kept ([`PathWorkspace::point_force`]): it has moving points
+    /// (whose terms read them) or wraps.
+    forces: bool,
 }
 
 /// Path structure (fixed) and per-state results for every muscle.
@@ -344,8 +347,10 @@ pub struct PathWorkspace {
     pub point_ground: Vec<Vector3<f64>>,
     /// Whether each point is active.
     pub point_active: Vec<bool>,
-    /// Force on each point per newton of tension, ground axes (1) (zero when inactive).
-    pub point_force: Vec<Vector3<f64>>,
+    /// Force on each point per newton of tension, ground axes (1) (zero when inactive), kept
+    /// only for the muscles that read it again: those with moving or conditional points or
+    /// wraps. The others' stay zero (writing them was a twelfth of the stage's cache misses).
+    point_force: Vec<Vector3<f64>>,
     /// Wrench per newton of tension on each (muscle, body) slot, ground coordinates about the
     /// ground origin (m, 1).
     pub slot_wrench: Vec<SpatialForce>,
@@ -583,10 +588,12 @@ impl PathWorkspace {
         let (body_point_index, body_point_location) = body_points.into_iter().unzip();
         let spans = muscles
             .iter()
-            .map(|mm| PathSpan {
+            .enumerate()
+            .map(|(m, mm)| PathSpan {
                 first: index_u32(mm.first_point),
                 len: u16::try_from(mm.n_points).expect("a path has fewer than 65536 points"),
                 conditional: mm.conditional,
+                forces: !mm.moving.is_empty() || model.wrapping.of_muscle(m).next().is_some(),
             })
             .collect();
         let point_slot = points.iter().map(|p| p.slot).collect();
@@ -949,19 +956,21 @@ fn straight_paths(
         }
     }
     // Lengths, point forces and the slots' unit wrenches, muscle by muscle along each path.
-    slot_wrench.fill(SpatialForce::zero());
-    for (span, l) in spans.iter().zip(length.iter_mut()) {
+    // active_path sets each slot it starts (every slot of a path without conditional points,
+    // except a wrap's, which the wraps set); a conditional path's slots are zeroed here.
+    for ((span, l), mm) in spans.iter().zip(length.iter_mut()).zip(muscles.iter()) {
         let first = span.first as usize;
         let pts = first..first + span.len as usize;
         if !span.conditional {
-            *l = active_path(
-                &point_slot[pts.clone()],
-                &point_ground[pts.clone()],
-                &mut point_force[pts],
-                slot_wrench,
-            );
+            let (slots, ground) = (&point_slot[pts.clone()], &point_ground[pts.clone()]);
+            *l = if span.forces {
+                active_path::<true>(slots, ground, &mut point_force[pts], slot_wrench)
+            } else {
+                active_path::<false>(slots, ground, &mut point_force[pts], slot_wrench)
+            };
             continue;
         }
+        slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots].fill(SpatialForce::zero());
         *l = path_points(
             &point_slot[pts.clone()],
             &point_ground[pts.clone()],
@@ -1196,7 +1205,12 @@ fn path_points(
 /// length to the bit, without tracking the last active point. A point's force is
 /// `(0 − u_in) + u_out` as there (an absent or degenerate segment's `u` is zero: adding or
 /// subtracting +0 changes no value that path_points forms, which is never −0).
-fn active_path(
+///
+/// A muscle's slots are numbered in the order its path first reaches their bodies, so a point
+/// whose slot is the next unreached one starts that slot: the slot is set to `0 + (p × f, f)`,
+/// the sums `+=` into a zeroed slot forms, without the zeroing pass or the load. `FORCES`:
+/// whether the point forces are stored.
+fn active_path<const FORCES: bool>(
     point_slot: &[u32],
     ground: &[Vector3<f64>],
     force: &mut [Vector3<f64>],
@@ -1205,6 +1219,7 @@ fn active_path(
     let mut total = 0.0;
     let mut u_in = Vector3::zeros();
     let n = ground.len().min(point_slot.len()).min(force.len());
+    let mut unreached = point_slot.first().copied().unwrap_or(0);
     for k in 0..n {
         let p = ground[k];
         let mut u_out = Vector3::zeros();
@@ -1219,8 +1234,20 @@ fn active_path(
         let mut f = Vector3::zeros();
         f -= u_in;
         f += u_out;
-        force[k] = f;
-        add_point_force(&mut slots[point_slot[k] as usize], &p, &f);
+        if FORCES {
+            force[k] = f;
+        }
+        let s = point_slot[k];
+        let w = &mut slots[s as usize];
+        if s == unreached {
+            unreached += 1;
+            *w = SpatialForce {
+                angular: Vector3::zeros() + p.cross(&f),
+                linear: Vector3::zeros() + f,
+            };
+        } else {
+            add_point_force(w, &p, &f);
+        }
         u_in = u_out;
     }
     total
