@@ -307,10 +307,9 @@ pub struct PathWorkspace {
     body_point_location: Vec<Vector3<f64>>,
     /// The bodies that carry path points, with how many `body_points` each has.
     point_bodies: Vec<(u32, u32)>,
-    /// Body of each slot (flat over muscles).
-    slot_body: Vec<usize>,
-    /// Muscle of each slot.
-    slot_muscle: Vec<u32>,
+    /// (body, muscle) of each slot (flat over muscles): what [`Self::add_muscle_wrenches`]
+    /// reads besides the wrenches, in one array of 8 bytes a slot.
+    slot_load: Vec<(u32, u32)>,
     n_bodies: usize,
     /// The reduced columns with moment arms, ascending, each with its band of muscles.
     arm_bands: Vec<ArmBand>,
@@ -320,7 +319,7 @@ pub struct PathWorkspace {
     arm_columns: Vec<ArmColumn>,
     /// Per muscle, the Jacobian–wrench products its reduced moment arms sum, slot by slot; flat.
     products: Vec<ArmProduct>,
-    /// Number of products of each body slot (flat over muscles, like `slot_body`).
+    /// Number of products of each body slot (flat over muscles, like `slot_load`).
     slot_products: Vec<u32>,
     /// Per slot, the slot of the next muscle whose products it also computes, or `u32::MAX`
     /// ([`pair_muscles`]).
@@ -606,10 +605,12 @@ impl PathWorkspace {
             )?))
         };
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
-        let slot_muscle = muscles
+        let slot_load = muscles
             .iter()
             .enumerate()
             .flat_map(|(m, mm)| std::iter::repeat_n(index_u32(m), mm.n_slots))
+            .zip(&slot_body)
+            .map(|(m, &b)| (index_u32(b), m))
             .collect();
         Ok(PathWorkspace {
             muscles,
@@ -620,8 +621,7 @@ impl PathWorkspace {
             body_point_index,
             body_point_location,
             point_bodies,
-            slot_muscle,
-            slot_body,
+            slot_load,
             n_bodies: nb,
             arm_bands: arm_bands(&arm_columns),
             arm_columns,
@@ -682,10 +682,9 @@ impl PathWorkspace {
         dim("wrench_ground", wrench_ground.len(), self.n_bodies)?;
         // One flat pass over the slots (muscle order, so each body adds its muscles in order),
         // `wrench += w·t` written out: the SpatialForce operators are calls from this module.
-        let slots = self.slot_body.iter().zip(&self.slot_wrench);
-        for ((&b, w), &m) in slots.zip(&self.slot_muscle) {
+        for (&(b, m), w) in self.slot_load.iter().zip(&self.slot_wrench) {
             let t = tension[m as usize];
-            let g = &mut wrench_ground[b];
+            let g = &mut wrench_ground[b as usize];
             g.angular += w.angular * t;
             g.linear += w.linear * t;
         }
