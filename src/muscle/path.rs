@@ -114,14 +114,20 @@ struct ReducedMap {
     body_columns_start: Vec<usize>,
 }
 
-/// `entries[entry] = entries[from] (or 0) + Σ S_d v` over `terms[terms]`, S of `joint`.
-#[derive(Debug, Clone)]
+/// `entries[i] = entries[from] (or 0) + Σ S_d v` over `terms[first..end]`, S of `joint`, for
+/// the i-th update. u32 fields (16 bytes, a quarter of a cache line) because the pass reads all
+/// of them every step.
+#[derive(Debug, Clone, Copy)]
 struct EntryUpdate {
-    entry: usize,
-    from: Option<usize>,
-    joint: usize,
-    terms: std::ops::Range<usize>,
+    /// The parent's entry, or [`NO_ENTRY`] while the column is structurally zero above.
+    from: u32,
+    joint: u32,
+    first: u32,
+    end: u32,
 }
+
+/// [`EntryUpdate::from`] of a column that starts at this joint.
+const NO_ENTRY: u32 = u32::MAX;
 
 impl ReducedMap {
     fn new(dws: &DynamicsWorkspace, cp: &Coupling, nc: usize) -> Self {
@@ -156,10 +162,10 @@ impl ReducedMap {
                 );
                 let entry = updates.len();
                 updates.push(EntryUpdate {
-                    entry,
-                    from: column_entry[p][r],
-                    joint: j,
-                    terms: first..terms.len(),
+                    from: column_entry[p][r].map_or(NO_ENTRY, index_u32),
+                    joint: index_u32(j),
+                    first: index_u32(first),
+                    end: index_u32(terms.len()),
                 });
                 column_entry[c][r] = Some(entry);
             }
@@ -194,16 +200,16 @@ impl ReducedMap {
 
     /// Every entry `J_b,r` at the current joint kinematics, by one pass down the tree.
     fn update_jacobians(&mut self, dws: &DynamicsWorkspace) {
-        for u in &self.updates {
-            let mut e = match u.from {
-                Some(f) => self.entries[f],
+        for (i, u) in self.updates.iter().enumerate() {
+            let mut e = match self.entries.get(u.from as usize) {
+                Some(&f) => f,
                 None => SpatialMotion::zero(),
             };
-            let s = &dws.joint_kinematics[u.joint].s_ground;
-            for &(d, v) in &self.terms[u.terms.clone()] {
+            let s = &dws.joint_kinematics[u.joint as usize].s_ground;
+            for &(d, v) in &self.terms[u.first as usize..u.end as usize] {
                 e += s[d] * v;
             }
-            self.entries[u.entry] = e;
+            self.entries[i] = e;
         }
     }
 }
@@ -267,21 +273,43 @@ struct ArmBand {
     rows: std::ops::Range<usize>,
 }
 
+/// What the pass along the paths reads of a muscle (8 bytes, against about 150 of a
+/// [`MuscleModel`], whose lines the pass would otherwise bring into the cache every step).
+#[derive(Debug, Clone, Copy)]
+struct PathSpan {
+    /// First point in the flat point arrays.
+    first: u32,
+    /// Number of points.
+    len: u16,
+    /// [`MuscleModel::conditional`].
+    conditional: bool,
+    /// Whether its point forces are kept ([`PathWorkspace::point_force`]): it has moving points
+    /// (whose terms read them) or wraps.
+    forces: bool,
+}
+
 /// Path structure (fixed) and per-state results for every muscle.
 #[derive(Debug, Clone)]
 pub struct PathWorkspace {
     muscles: Vec<MuscleModel>,
+    /// Per muscle, its points as the pass along the paths needs them.
+    spans: Vec<PathSpan>,
     points: Vec<PointModel>,
+    /// Flat slot of each point ([`PointModel::slot`] alone, the one field the pass along the
+    /// paths reads: 4 bytes a point instead of 32).
+    point_slot: Vec<u32>,
     /// The conditional and moving points, flat in muscle and path order.
     special: Vec<SpecialPoint>,
-    /// Every point (flat index, location on its body) grouped by body, in body order.
-    body_points: Vec<(u32, Vector3<f64>)>,
+    /// Every point's flat index, grouped by body, in body order.
+    body_point_index: Vec<u32>,
+    /// The location on its body (m) of each point of `body_point_index`, in the same order (a
+    /// separate array: a pair with the index would pad to 32 bytes).
+    body_point_location: Vec<Vector3<f64>>,
     /// The bodies that carry path points, with how many `body_points` each has.
     point_bodies: Vec<(u32, u32)>,
-    /// Body of each slot (flat over muscles).
-    slot_body: Vec<usize>,
-    /// Muscle of each slot.
-    slot_muscle: Vec<u32>,
+    /// (body, muscle) of each slot (flat over muscles): what [`Self::add_muscle_wrenches`]
+    /// reads besides the wrenches, in one array of 8 bytes a slot.
+    slot_load: Vec<(u32, u32)>,
     n_bodies: usize,
     /// The reduced columns with moment arms, ascending, each with its band of muscles.
     arm_bands: Vec<ArmBand>,
@@ -291,7 +319,7 @@ pub struct PathWorkspace {
     arm_columns: Vec<ArmColumn>,
     /// Per muscle, the Jacobian–wrench products its reduced moment arms sum, slot by slot; flat.
     products: Vec<ArmProduct>,
-    /// Number of products of each body slot (flat over muscles, like `slot_body`).
+    /// Number of products of each body slot (flat over muscles, like `slot_load`).
     slot_products: Vec<u32>,
     /// Per slot, the slot of the next muscle whose products it also computes, or `u32::MAX`
     /// ([`pair_muscles`]).
@@ -318,8 +346,10 @@ pub struct PathWorkspace {
     pub point_ground: Vec<Vector3<f64>>,
     /// Whether each point is active.
     pub point_active: Vec<bool>,
-    /// Force on each point per newton of tension, ground axes (1) (zero when inactive).
-    pub point_force: Vec<Vector3<f64>>,
+    /// Force on each point per newton of tension, ground axes (1) (zero when inactive), kept
+    /// only for the muscles that read it again: those with moving or conditional points or
+    /// wraps. The others' stay zero (writing them was a twelfth of the stage's cache misses).
+    point_force: Vec<Vector3<f64>>,
     /// Wrench per newton of tension on each (muscle, body) slot, ground coordinates about the
     /// ground origin (m, 1).
     pub slot_wrench: Vec<SpatialForce>,
@@ -554,6 +584,18 @@ impl PathWorkspace {
             }
         }
         let (body_points, point_bodies) = points_by_body(&points);
+        let (body_point_index, body_point_location) = body_points.into_iter().unzip();
+        let spans = muscles
+            .iter()
+            .enumerate()
+            .map(|(m, mm)| PathSpan {
+                first: index_u32(mm.first_point),
+                len: u16::try_from(mm.n_points).expect("a path has fewer than 65536 points"),
+                conditional: mm.conditional,
+                forces: !mm.moving.is_empty() || model.wrapping.of_muscle(m).next().is_some(),
+            })
+            .collect();
+        let point_slot = points.iter().map(|p| p.slot).collect();
         let slot_partner = pair_muscles(&muscles, &slot_body, &mut products, &mut slot_products);
         let wrapped = if model.wrapping.is_empty() {
             None
@@ -563,19 +605,23 @@ impl PathWorkspace {
             )?))
         };
         let n_reduced = reduced.as_ref().map_or(0, |r| r.n_reduced);
-        let slot_muscle = muscles
+        let slot_load = muscles
             .iter()
             .enumerate()
             .flat_map(|(m, mm)| std::iter::repeat_n(index_u32(m), mm.n_slots))
+            .zip(&slot_body)
+            .map(|(m, &b)| (index_u32(b), m))
             .collect();
         Ok(PathWorkspace {
             muscles,
+            spans,
             points,
+            point_slot,
             special,
-            body_points,
+            body_point_index,
+            body_point_location,
             point_bodies,
-            slot_muscle,
-            slot_body,
+            slot_load,
             n_bodies: nb,
             arm_bands: arm_bands(&arm_columns),
             arm_columns,
@@ -636,10 +682,9 @@ impl PathWorkspace {
         dim("wrench_ground", wrench_ground.len(), self.n_bodies)?;
         // One flat pass over the slots (muscle order, so each body adds its muscles in order),
         // `wrench += w·t` written out: the SpatialForce operators are calls from this module.
-        let slots = self.slot_body.iter().zip(&self.slot_wrench);
-        for ((&b, w), &m) in slots.zip(&self.slot_muscle) {
+        for (&(b, m), w) in self.slot_load.iter().zip(&self.slot_wrench) {
             let t = tension[m as usize];
-            let g = &mut wrench_ground[b];
+            let g = &mut wrench_ground[b as usize];
             g.angular += w.angular * t;
             g.linear += w.linear * t;
         }
@@ -842,9 +887,12 @@ fn straight_paths(
     ensure_positions(dws, q);
     let PathWorkspace {
         muscles,
+        spans,
         points,
+        point_slot,
         special,
-        body_points,
+        body_point_index,
+        body_point_location,
         point_bodies,
         length,
         lengthening_speed,
@@ -874,14 +922,17 @@ fn straight_paths(
     // The poses as a local slice: otherwise its length and address are reloaded for every point
     // (the stores to the points might, for the compiler, change them).
     let x_ground_body = &dws.x_ground_body[..];
-    let mut rest = &body_points[..];
+    let mut rest = &body_point_index[..];
+    let mut locations = &body_point_location[..];
     for &(b, n) in point_bodies.iter() {
         let (these, later) = rest.split_at(n as usize);
+        let (at, further) = locations.split_at(n as usize);
         rest = later;
+        locations = further;
         // A local copy keeps the pose in registers across the body's points.
         let x = x_ground_body[b as usize];
-        for &(k, location) in these {
-            point_ground[k as usize] = x.transform_point(&location);
+        for (&k, location) in these.iter().zip(at) {
+            point_ground[k as usize] = x.transform_point(location);
         }
     }
     point_active.fill(true);
@@ -904,20 +955,23 @@ fn straight_paths(
         }
     }
     // Lengths, point forces and the slots' unit wrenches, muscle by muscle along each path.
-    slot_wrench.fill(SpatialForce::zero());
-    for (mm, l) in muscles.iter().zip(length.iter_mut()) {
-        let pts = mm.first_point..mm.first_point + mm.n_points;
-        if !mm.conditional {
-            *l = active_path(
-                &points[pts.clone()],
-                &point_ground[pts.clone()],
-                &mut point_force[pts],
-                slot_wrench,
-            );
+    // active_path sets each slot it starts (every slot of a path without conditional points,
+    // except a wrap's, which the wraps set); a conditional path's slots are zeroed here.
+    for ((span, l), mm) in spans.iter().zip(length.iter_mut()).zip(muscles.iter()) {
+        let first = span.first as usize;
+        let pts = first..first + span.len as usize;
+        if !span.conditional {
+            let (slots, ground) = (&point_slot[pts.clone()], &point_ground[pts.clone()]);
+            *l = if span.forces {
+                active_path::<true>(slots, ground, &mut point_force[pts], slot_wrench)
+            } else {
+                active_path::<false>(slots, ground, &mut point_force[pts], slot_wrench)
+            };
             continue;
         }
+        slot_wrench[mm.first_slot..mm.first_slot + mm.n_slots].fill(SpatialForce::zero());
         *l = path_points(
-            &points[pts.clone()],
+            &point_slot[pts.clone()],
             &point_ground[pts.clone()],
             &point_active[pts.clone()],
             &mut point_force[pts],
@@ -947,7 +1001,7 @@ fn straight_paths(
         // grouped by slot so that each wrench is read once; then the moving-point terms. The
         // sums go straight into the matrix, whose bands are zeroed first (the entries outside
         // them are zero from the start and never written).
-        let nm = muscles.len();
+        let nm = spans.len();
         let stored = moment_arm_reduced.as_mut_slice();
         for band in arm_bands.iter() {
             stored[band.reduced * nm..][band.rows.clone()].fill(0.0);
@@ -1110,7 +1164,7 @@ struct WrapStructure<'a> {
 /// point is known, and its wrench is added then, so the slots receive their points in path
 /// order (the same sums as a separate pass would form).
 fn path_points(
-    points: &[PointModel],
+    point_slot: &[u32],
     ground: &[Vector3<f64>],
     active: &[bool],
     force: &mut [Vector3<f64>],
@@ -1135,13 +1189,13 @@ fn path_points(
                 f -= u;
             }
             force[i] = fi;
-            add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+            add_point_force(&mut slots[point_slot[i] as usize], &pi, &fi);
         }
         prev = Some((k, p, f));
     }
     if let Some((i, pi, fi)) = prev {
         force[i] = fi;
-        add_point_force(&mut slots[points[i].slot as usize], &pi, &fi);
+        add_point_force(&mut slots[point_slot[i] as usize], &pi, &fi);
     }
     total
 }
@@ -1150,15 +1204,21 @@ fn path_points(
 /// length to the bit, without tracking the last active point. A point's force is
 /// `(0 − u_in) + u_out` as there (an absent or degenerate segment's `u` is zero: adding or
 /// subtracting +0 changes no value that path_points forms, which is never −0).
-fn active_path(
-    points: &[PointModel],
+///
+/// A muscle's slots are numbered in the order its path first reaches their bodies, so a point
+/// whose slot is the next unreached one starts that slot: the slot is set to `0 + (p × f, f)`,
+/// the sums `+=` into a zeroed slot forms, without the zeroing pass or the load. `FORCES`:
+/// whether the point forces are stored.
+fn active_path<const FORCES: bool>(
+    point_slot: &[u32],
     ground: &[Vector3<f64>],
     force: &mut [Vector3<f64>],
     slots: &mut [SpatialForce],
 ) -> f64 {
     let mut total = 0.0;
     let mut u_in = Vector3::zeros();
-    let n = ground.len().min(points.len()).min(force.len());
+    let n = ground.len().min(point_slot.len()).min(force.len());
+    let mut unreached = point_slot.first().copied().unwrap_or(0);
     for k in 0..n {
         let p = ground[k];
         let mut u_out = Vector3::zeros();
@@ -1173,8 +1233,20 @@ fn active_path(
         let mut f = Vector3::zeros();
         f -= u_in;
         f += u_out;
-        force[k] = f;
-        add_point_force(&mut slots[points[k].slot as usize], &p, &f);
+        if FORCES {
+            force[k] = f;
+        }
+        let s = point_slot[k];
+        let w = &mut slots[s as usize];
+        if s == unreached {
+            unreached += 1;
+            *w = SpatialForce {
+                angular: Vector3::zeros() + p.cross(&f),
+                linear: Vector3::zeros() + f,
+            };
+        } else {
+            add_point_force(w, &p, &f);
+        }
         u_in = u_out;
     }
     total
