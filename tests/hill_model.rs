@@ -220,8 +220,7 @@ proptest! {
         let v_mt: Vec<f64> = states.iter().map(|s| s.5 * 10.0 * s.1).collect();
         let cap: Vec<f64> = states.iter().map(|s| s.6).collect();
         let mut out = vec![ForceBounds::default(); hs.len()];
-        let mut scratch = BoundsScratch::default();
-        compute_bounds_in_passes(&hs, &l_mt, &v_mt, &cap, &mut scratch, &mut out).unwrap();
+        compute_bounds_in_passes(&hs, &l_mt, &v_mt, &cap, &mut out).unwrap();
         for (i, h) in hs.iter().enumerate() {
             prop_assert_eq!(out[i], h.bounds(l_mt[i], v_mt[i], cap[i]).unwrap());
         }
@@ -229,7 +228,7 @@ proptest! {
         let mut bad = cap.clone();
         let last = bad.len() - 1;
         bad[last] = 1.5;
-        let err = compute_bounds_in_passes(&hs, &l_mt, &v_mt, &bad, &mut scratch, &mut out);
+        let err = compute_bounds_in_passes(&hs, &l_mt, &v_mt, &bad, &mut out);
         prop_assert_eq!(err, compute_bounds(&hs, &l_mt, &v_mt, &bad, &mut out));
     }
 }

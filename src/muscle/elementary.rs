@@ -49,27 +49,52 @@ const EXP_TAYLOR: [f64; 12] = [
 /// e^x (1) of a dimensionless `x`.
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    // NaN stays NaN through the clamp (and then through the polynomial).
-    let xc = x.clamp(EXP_MIN, EXP_MAX);
-    let shifted = xc * LOG2_E + ROUND_SHIFT;
-    let k = shifted - ROUND_SHIFT;
-    let r = (xc - k * LN2_HI) - k * LN2_LO;
-    let mut p = EXP_TAYLOR[0];
-    for &c in &EXP_TAYLOR[1..] {
-        p = p * r + c;
+    let mut lanes = [x];
+    exp_lanes(&mut lanes);
+    lanes[0]
+}
+
+/// e^x of every lane of `x`, in place: [`exp`]'s operations on each lane, so the same bits.
+///
+/// The Horner steps go step by step across the lanes, not lane by lane: each lane's polynomial
+/// is a chain of 26 dependent multiply–adds, and with the lanes' chains side by side (four
+/// pairs of SSE2 lanes for eight lanes) the processor works on several at once, where a loop
+/// of whole exponentials waits on one chain at a time.
+#[inline(always)]
+pub fn exp_lanes<const N: usize>(x: &mut [f64; N]) {
+    let mut shifted = [0.0; N];
+    let mut r = [0.0; N];
+    for j in 0..N {
+        // NaN stays NaN through the clamp (and then through the polynomial).
+        let xc = x[j].clamp(EXP_MIN, EXP_MAX);
+        shifted[j] = xc * LOG2_E + ROUND_SHIFT;
+        let k = shifted[j] - ROUND_SHIFT;
+        r[j] = (xc - k * LN2_HI) - k * LN2_LO;
     }
-    p = p * r + 1.0;
-    p = p * r + 1.0;
-    // 2^k from k's bits in the shifted sum: k + 1023 is in [1, 2046] for the clamped range.
-    let biased = shifted
-        .to_bits()
-        .wrapping_sub(ROUND_SHIFT.to_bits())
-        .wrapping_add(1023);
-    let y = p * f64::from_bits(biased << 52);
-    // Two selects, not an if–else chain: the chain leaves branches that keep the loop over the
-    // muscles from being vectorised.
-    let y = if x > EXP_MAX { f64::INFINITY } else { y };
-    if x < EXP_MIN { 0.0 } else { y }
+    let mut p = [EXP_TAYLOR[0]; N];
+    for &c in &EXP_TAYLOR[1..] {
+        for j in 0..N {
+            p[j] = p[j] * r[j] + c;
+        }
+    }
+    for j in 0..N {
+        p[j] = p[j] * r[j] + 1.0;
+    }
+    for j in 0..N {
+        p[j] = p[j] * r[j] + 1.0;
+    }
+    for j in 0..N {
+        // 2^k from k's bits in the shifted sum: k + 1023 is in [1, 2046] for the clamped range.
+        let biased = shifted[j]
+            .to_bits()
+            .wrapping_sub(ROUND_SHIFT.to_bits())
+            .wrapping_add(1023);
+        let y = p[j] * f64::from_bits(biased << 52);
+        // Two selects, not an if–else chain: the chain leaves branches that keep the lanes from
+        // being vectorised.
+        let y = if x[j] > EXP_MAX { f64::INFINITY } else { y };
+        x[j] = if x[j] < EXP_MIN { 0.0 } else { y };
+    }
 }
 
 /// 2/(2n + 1) for n = 10 … 1, highest first (Horner order): ln m = 2s + s·Σ 2/(2n+1)·s²ⁿ.
@@ -93,27 +118,46 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// ln y (1) of a positive normal `y`.
 #[inline(always)]
 pub fn ln(y: f64) -> f64 {
-    let bits = y.to_bits();
-    // Significand scaled into [1, 2), and the biased exponent as a double.
-    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    let biased = f64::from_bits(TWO_52.to_bits() | (bits >> 52)) - TWO_52;
-    let high = m > SQRT_2;
-    let m = if high { 0.5 * m } else { m };
-    let e = biased - 1023.0 + if high { 1.0 } else { 0.0 };
-    // ln(1 + f) = f − (f²/2 − s·(f²/2 + R)), R = 2s²/3 + 2s⁴/5 + … (= ln(1+f) − 2s, with
-    // 2s = f − s·f): f is exact and the rest a small correction, which keeps the error near an
-    // ulp where s·(2 + R) would round three times in its leading term.
-    let f = m - 1.0;
-    let s = f / (2.0 + f);
-    let z = s * s;
-    let mut p = LN_SERIES[0];
-    for &c in &LN_SERIES[1..] {
-        p = p * z + c;
+    let mut lanes = [y];
+    ln_lanes(&mut lanes);
+    lanes[0]
+}
+
+/// ln y of every lane of `y`, in place: [`ln`]'s operations on each lane, so the same bits;
+/// the series goes step by step across the lanes, as in [`exp_lanes`].
+#[inline(always)]
+pub fn ln_lanes<const N: usize>(y: &mut [f64; N]) {
+    let mut e = [0.0; N];
+    let mut f = [0.0; N];
+    let mut s = [0.0; N];
+    let mut z = [0.0; N];
+    for j in 0..N {
+        let bits = y[j].to_bits();
+        // Significand scaled into [1, 2), and the biased exponent as a double.
+        let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+        let biased = f64::from_bits(TWO_52.to_bits() | (bits >> 52)) - TWO_52;
+        let high = m > SQRT_2;
+        let m = if high { 0.5 * m } else { m };
+        e[j] = biased - 1023.0 + if high { 1.0 } else { 0.0 };
+        // ln(1 + f) = f − (f²/2 − s·(f²/2 + R)), R = 2s²/3 + 2s⁴/5 + … (= ln(1+f) − 2s, with
+        // 2s = f − s·f): f is exact and the rest a small correction, which keeps the error near
+        // an ulp where s·(2 + R) would round three times in its leading term.
+        f[j] = m - 1.0;
+        s[j] = f[j] / (2.0 + f[j]);
+        z[j] = s[j] * s[j];
     }
-    let r_series = z * p;
-    let half_f2 = 0.5 * f * f;
-    let r = e * LN2_HI - ((half_f2 - (s * (half_f2 + r_series) + e * LN2_LO)) - f);
-    if y.is_nan() { y } else { r }
+    let mut p = [LN_SERIES[0]; N];
+    for &c in &LN_SERIES[1..] {
+        for j in 0..N {
+            p[j] = p[j] * z[j] + c;
+        }
+    }
+    for j in 0..N {
+        let r_series = z[j] * p[j];
+        let half_f2 = 0.5 * f[j] * f[j];
+        let r = e[j] * LN2_HI - ((half_f2 - (s[j] * (half_f2 + r_series) + e[j] * LN2_LO)) - f[j]);
+        y[j] = if y[j].is_nan() { y[j] } else { r };
+    }
 }
 
 #[cfg(test)]

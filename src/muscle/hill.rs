@@ -238,15 +238,15 @@ impl HillMuscle {
         let f_l = curves::active_force_length(kin.norm_length);
         let f_v = curves::force_velocity(kin.norm_velocity).max(0.0);
         let f_pe = curves::passive_force_length(kin.norm_length).max(0.0);
-        Ok(self.assemble(kin, [f_l, f_v, f_pe], capacity))
+        Ok(self.assemble(kin.cos_pennation, [f_l, f_v, f_pe], capacity))
     }
 
     /// The bounds from the curve values `[f_L, f_V, f_PE]` (floored as in
-    /// [`Self::force_bounds`]) at `kin`, with a valid `capacity` (1).
+    /// [`Self::force_bounds`]) at the fibre's `cos_pennation` (1), with a valid `capacity` (1).
     #[inline]
-    fn assemble(&self, kin: &FibreKinematics, curves: [f64; 3], capacity: f64) -> ForceBounds {
+    fn assemble(&self, cos_pennation: f64, curves: [f64; 3], capacity: f64) -> ForceBounds {
         let [f_l, f_v, f_pe] = curves;
-        let scale = self.max_isometric_force * kin.cos_pennation;
+        let scale = self.max_isometric_force * cos_pennation;
         let active_max = scale * f_l * f_v;
         let passive = scale * f_pe;
         let a_low = self.minimum_activation.min(capacity);
@@ -280,76 +280,123 @@ impl HillMuscle {
     }
 }
 
-/// Per-muscle values between the passes of [`compute_bounds_in_passes`]; sized on first use.
-#[derive(Debug, Clone, Default)]
-pub struct BoundsScratch {
-    kin: Vec<FibreKinematics>,
-    /// Per muscle, f_L's three exponents and f_PE's, then their exponentials.
-    exponentials: Vec<[f64; 4]>,
-    /// Per muscle, the argument of f_V's logarithm, then the logarithm.
-    logarithms: Vec<f64>,
-    curves: Vec<[f64; 3]>,
-}
+/// Muscles per block of [`compute_bounds_in_passes`]: eight lanes are four SSE2 pairs, enough
+/// independent chains to keep the floating-point units busy, and a block's values (about 1 kB)
+/// stay in registers and on the stack.
+const BLOCK: usize = 8;
 
-/// [`compute_bounds`] in passes over all muscles: the fibre states first, then the curves'
-/// exponents and logarithm arguments, then every exponential (four per muscle) in one loop and
-/// every logarithm in another — branch-free loops the compiler vectorises
-/// ([`super::elementary`]) — then the curves and the bounds. The same arithmetic per muscle as
-/// [`HillMuscle::bounds`], so the same bits, and the same first error. Allocates only when
-/// `scratch` is first sized, or when it fails.
+/// [`compute_bounds`] in passes over blocks of [`BLOCK`] muscles (the muscles left over one at
+/// a time): the fibre states, the curves' exponents and logarithm arguments, every exponential
+/// (four per muscle) and logarithm, then the curves and the bounds. Each pass goes lane by lane
+/// over the block with no branch and a length fixed at compile time, which the compiler
+/// vectorises ([`super::elementary`]); a block's values never leave the stack, where passes over
+/// all muscles stored and re-read 13 values per muscle in buffers that the rest of the step had
+/// evicted from the cache. The same arithmetic per muscle as [`HillMuscle::bounds`], so the
+/// same bits, and the same first error (the blocks before it are written). Allocates only when
+/// it fails.
 pub fn compute_bounds_in_passes(
     muscles: &[HillMuscle],
     l_mt: &[f64],
     v_mt: &[f64],
     capacity: &[f64],
-    scratch: &mut BoundsScratch,
     out: &mut [ForceBounds],
 ) -> Result<(), HillError> {
     let n = muscles.len();
     check_lengths(n, l_mt, v_mt, capacity, out)?;
-    let rest = FibreKinematics {
-        length: 0.0,
-        velocity: 0.0,
-        norm_length: 1.0,
-        norm_velocity: 0.0,
-        cos_pennation: 1.0,
-    };
-    scratch.kin.resize(n, rest);
-    scratch.exponentials.resize(n, [0.0; 4]);
-    scratch.logarithms.resize(n, 0.0);
-    scratch.curves.resize(n, [0.0; 3]);
-    for (i, h) in muscles.iter().enumerate() {
-        scratch.kin[i] = h.fibre_kinematics(l_mt[i], v_mt[i])?;
-        if !(capacity[i].is_finite() && (0.0..=1.0).contains(&capacity[i])) {
-            return Err(h.state_error("fatigue capacity", capacity[i]));
-        }
+    let (muscle_blocks, muscles_left) = muscles.as_chunks::<BLOCK>();
+    let (l_blocks, l_left) = l_mt.as_chunks::<BLOCK>();
+    let (v_blocks, v_left) = v_mt.as_chunks::<BLOCK>();
+    let (c_blocks, c_left) = capacity.as_chunks::<BLOCK>();
+    let (out_blocks, out_left) = out.as_chunks_mut::<BLOCK>();
+    let blocks = muscle_blocks.iter().zip(l_blocks).zip(v_blocks);
+    for (((m, l), v), (c, o)) in blocks.zip(c_blocks.iter().zip(out_blocks)) {
+        bounds_lanes(m, l, v, c, o)?;
     }
-    for ((e, g), k) in scratch
-        .exponentials
-        .iter_mut()
-        .zip(scratch.logarithms.iter_mut())
-        .zip(scratch.kin.iter())
-    {
-        let [a, b, c] = curves::active_force_length_exponents(k.norm_length);
-        *e = [a, b, c, curves::passive_exponent(k.norm_length)];
-        *g = curves::force_velocity_log_argument(k.norm_velocity);
-    }
-    for x in scratch.exponentials.as_flattened_mut() {
-        *x = elementary::exp(*x);
-    }
-    for x in scratch.logarithms.iter_mut() {
-        *x = elementary::ln(*x);
-    }
-    let values = scratch.exponentials.iter().zip(&scratch.logarithms);
-    for ((c, k), (&[a, b, e, p], &g)) in scratch.curves.iter_mut().zip(&scratch.kin).zip(values) {
-        c[0] = curves::active_force_length_from_exponentials([a, b, e]);
-        c[1] = curves::force_velocity_from_logarithm(k.norm_velocity, g).max(0.0);
-        c[2] = curves::passive_force_length_from_exponential(p).max(0.0);
-    }
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = muscles[i].assemble(&scratch.kin[i], scratch.curves[i], capacity[i]);
+    let left = muscles_left.iter().zip(l_left).zip(v_left);
+    for (((m, l), v), (c, o)) in left.zip(c_left.iter().zip(out_left)) {
+        use std::array::{from_mut, from_ref};
+        bounds_lanes(
+            from_ref(m),
+            from_ref(l),
+            from_ref(v),
+            from_ref(c),
+            from_mut(o),
+        )?;
     }
     Ok(())
+}
+
+/// The bounds of `N` muscles, lane by lane: [`HillMuscle::fibre_kinematics`] branch-free (both
+/// of its cases computed, the slack one selected), then the curves and [`HillMuscle::assemble`].
+#[inline(always)]
+fn bounds_lanes<const N: usize>(
+    muscles: &[HillMuscle; N],
+    l_mt: &[f64; N],
+    v_mt: &[f64; N],
+    capacity: &[f64; N],
+    out: &mut [ForceBounds; N],
+) -> Result<(), HillError> {
+    // The checks of `fibre_kinematics` and `force_bounds`, without a branch per muscle.
+    let mut valid = true;
+    for j in 0..N {
+        let c = capacity[j];
+        valid &= l_mt[j].is_finite() & v_mt[j].is_finite() & (0.0..=1.0).contains(&c);
+    }
+    if !valid {
+        return Err(first_error(muscles, l_mt, v_mt, capacity));
+    }
+    let mut norm_length = [0.0; N];
+    let mut norm_velocity = [0.0; N];
+    let mut cos_pennation = [0.0; N];
+    for j in 0..N {
+        let h = &muscles[j];
+        let along = l_mt[j] - h.tendon_slack_length;
+        let slack = along <= 0.0;
+        let length = (along * along + h.fiber_width * h.fiber_width).sqrt();
+        let cos = along / length;
+        let velocity = v_mt[j] * cos;
+        let length = if slack { h.fiber_width } else { length };
+        norm_length[j] = length / h.optimal_fiber_length;
+        let v = velocity / h.max_contraction_velocity;
+        norm_velocity[j] = if slack { 0.0 } else { v };
+        cos_pennation[j] = if slack { 0.0 } else { cos };
+    }
+    let mut exponentials = [[0.0; N]; 4];
+    let mut logarithms = [0.0; N];
+    for j in 0..N {
+        let l = norm_length[j];
+        let [a, b, c] = curves::active_force_length_exponents(l);
+        exponentials[0][j] = a;
+        exponentials[1][j] = b;
+        exponentials[2][j] = c;
+        exponentials[3][j] = curves::passive_exponent(l);
+        logarithms[j] = curves::force_velocity_log_argument(norm_velocity[j]);
+    }
+    for row in &mut exponentials {
+        elementary::exp_lanes(row);
+    }
+    elementary::ln_lanes(&mut logarithms);
+    for j in 0..N {
+        let e = [exponentials[0][j], exponentials[1][j], exponentials[2][j]];
+        let f_l = curves::active_force_length_from_exponentials(e);
+        let f_v = curves::force_velocity_from_logarithm(norm_velocity[j], logarithms[j]);
+        let f_pe = curves::passive_force_length_from_exponential(exponentials[3][j]);
+        let values = [f_l, f_v.max(0.0), f_pe.max(0.0)];
+        out[j] = muscles[j].assemble(cos_pennation[j], values, capacity[j]);
+    }
+    Ok(())
+}
+
+/// The error [`compute_bounds`] returns for the first muscle with a bad input.
+#[cold]
+#[inline(never)]
+fn first_error(muscles: &[HillMuscle], l_mt: &[f64], v_mt: &[f64], capacity: &[f64]) -> HillError {
+    for (i, h) in muscles.iter().enumerate() {
+        if let Err(e) = h.bounds(l_mt[i], v_mt[i], capacity[i]) {
+            return e;
+        }
+    }
+    unreachable!("a block with a bad input has a muscle whose bounds fail")
 }
 
 fn check_lengths(

@@ -22,9 +22,7 @@ use crate::fatigue::{FatigueModel, FixedStepFatigue, MuscleFatigue};
 use crate::load_sharing::{CoordinateSharing, LoadSharing, Settings as LoadSharingSettings};
 use crate::model::Model;
 use crate::model::pilot::{self, PosturePreset};
-use crate::muscle::hill::{
-    BoundsScratch, ForceBounds, HillMuscle, compute_bounds_in_passes, hill_muscles,
-};
+use crate::muscle::hill::{ForceBounds, HillMuscle, compute_bounds_in_passes, hill_muscles};
 use crate::muscle::path::{PathWorkspace, muscle_paths};
 use crate::spatial::SpatialForce;
 
@@ -293,7 +291,6 @@ impl Pipeline {
                 hill,
                 bounds: vec![ForceBounds::default(); n_muscles],
                 capacity: vec![1.0; n_muscles],
-                scratch: BoundsScratch::default(),
                 suprahyoid: match params.suprahyoid {
                     SuprahyoidMode::AsInModel => Vec::new(),
                     _ => (0..n_muscles)
@@ -547,7 +544,6 @@ pub(super) struct Muscles {
     pub(super) bounds: Vec<ForceBounds>,
     /// Fatigue capacity of each muscle this step (1).
     capacity: Vec<f64>,
-    scratch: BoundsScratch,
     /// The suprahyoid muscles that [`Parameters::suprahyoid`] changes (none when as in the model).
     suprahyoid: Vec<usize>,
     suprahyoid_mode: SuprahyoidMode,
@@ -568,7 +564,6 @@ impl Muscles {
             &self.paths.length,
             &self.paths.lengthening_speed,
             &self.capacity,
-            &mut self.scratch,
             &mut self.bounds,
         )?;
         for &m in &self.suprahyoid {
