@@ -21,6 +21,10 @@ pub struct Compartments {
 /// Tolerance on |MA + MR + MF − 1| accepted when reading serialized values (1).
 pub const SUM_TOLERANCE: f64 = 1e-9;
 
+/// |MA + MR + MF − 1| beyond which trusted values have their largest compartment re-derived
+/// (round-off of a closed sum) (1).
+const ROUND_OFF_SUM: f64 = 1e-15;
+
 impl Default for Compartments {
     fn default() -> Self {
         Self::RESTED
@@ -80,12 +84,20 @@ impl Compartments {
     #[inline]
     pub(crate) fn from_trusted_values(ma: f64, mr: f64, mf: f64) -> Self {
         let sum = ma + mr + mf;
-        let [ma, mr, mf] = if (sum - 1.0).abs() > 1e-15 {
+        let [ma, mr, mf] = if (sum - 1.0).abs() > ROUND_OFF_SUM {
             close_sum([ma, mr, mf])
         } else {
             [ma, mr, mf]
         };
         Compartments { ma, mr, mf }
+    }
+
+    /// Whether [`Compartments::from_trusted_values`] re-derives values (MA, MR, MF) = `y` (the
+    /// same test): their sum is off by more than round-off. Otherwise it keeps their bits.
+    #[inline(always)]
+    pub(crate) fn drifted(y: [f64; 3]) -> bool {
+        let sum = y[0] + y[1] + y[2];
+        (sum - 1.0).abs() > ROUND_OFF_SUM
     }
 
     /// Integrator result with MR derived (no checks).

@@ -6,6 +6,7 @@
 //! computes them once per regime and [`MuscleFatigue::step_fixed`] reuses them. The numbers are
 //! the ones [`MuscleFatigue::step`] gives with that length, bit for bit.
 
+use super::compartmental::close_sum;
 use super::compartments::Compartments;
 use super::error::{FatigueError, check_range};
 use super::exact_step::{XiaFixedStep, step_xia_fixed};
@@ -132,11 +133,17 @@ impl FixedStepFatigue {
             return Ok(());
         };
         for (m, ((v, &target), (a, f))) in muscles {
-            // `step_values` with these tables.
+            // `step_values` with these tables. Group B is not stepped: its values are written
+            // back only when `from_trusted_values` would change them (three stores less).
             check_target(target).map_err(|e| (m, e))?;
             let ga = Compartments::from_trusted_values(v[0], v[1], v[2]);
-            let gb = Compartments::from_trusted_values(v[3], v[4], v[5]);
-            (*a, *f) = step_whole(t, v, ga, gb, target);
+            let [a0, a1, a2] = step_xia_fixed(t, ga, target).values();
+            [v[0], v[1], v[2]] = [a0, a1, a2];
+            let b = [v[3], v[4], v[5]];
+            if Compartments::drifted(b) {
+                [v[3], v[4], v[5]] = close_sum(b);
+            }
+            (*a, *f) = (a0, a2);
         }
         Ok(())
     }
