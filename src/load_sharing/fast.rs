@@ -35,6 +35,22 @@ macro_rules! min_max_data {
     };
 }
 
+/// The capped terms' inputs at the current caps `hi`, borrowing the solver's fields one by one
+/// as [`min_max_data!`] does (so that `qp`, `v` and `y` stay free to borrow mutably).
+macro_rules! capped {
+    ($s:ident, $problem:expr, $kappa:expr, $with_effort:expr) => {
+        Capped {
+            r: $problem.moment_arms.as_slice(),
+            band: &$s.band,
+            range: &$s.range,
+            w: &$s.w,
+            hi: &$s.hi,
+            kappa: $kappa,
+            with_effort: $with_effort,
+        }
+    };
+}
+
 /// xᵀy.
 fn dot(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y).map(|(a, b)| a * b).sum()
@@ -276,18 +292,9 @@ impl FastSolver {
         self.t_evaluated = Some(t);
         // φ'(t) = 1/ε − Σ_U μᵢ ΔFᵢ and φ''(t) = Σ_U wᵢ ΔFᵢ² + vᵀ M⁻¹ v on this active set.
         let kappa = 1.0 / self.settings.min_max_regularization;
-        let (slope, mut curvature, effort) = self.qp.capped_terms(
-            &Capped {
-                r: problem.moment_arms.as_slice(),
-                band: &self.band,
-                range: &self.range,
-                w: &self.w,
-                hi: &self.hi,
-                kappa,
-                with_effort: true,
-            },
-            &mut self.v,
-        );
+        let (slope, mut curvature, effort) = self
+            .qp
+            .capped_terms(&capped!(self, problem, kappa, true), &mut self.v);
         // At a bound that φ' pushes against the search stops here and needs no curvature.
         if pushed_to_bound(t, slope) {
             curvature = f64::NAN;
@@ -337,18 +344,9 @@ impl FastSolver {
             };
             let step = if stepped { Some(&self.step[..]) } else { None };
             let g_norm = self.qp.evaluate_at(&data, step);
-            let (slope, h0, _) = self.qp.capped_terms(
-                &Capped {
-                    r: problem.moment_arms.as_slice(),
-                    band: &self.band,
-                    range: &self.range,
-                    w: &self.w,
-                    hi: &self.hi,
-                    kappa,
-                    with_effort: false,
-                },
-                &mut self.v,
-            );
+            let (slope, h0, _) = self
+                .qp
+                .capped_terms(&capped!(self, problem, kappa, false), &mut self.v);
             if !self.qp.factor(&data) {
                 return None;
             }
@@ -428,21 +426,9 @@ impl FastSolver {
         }
         let kappa = 1.0 / self.settings.min_max_regularization;
         self.lambda_start.copy_from_slice(self.qp.lambda());
-        // Field by field, as `min_max_data!`, so that `v` and `y` stay free to borrow mutably.
-        macro_rules! capped {
-            () => {
-                Capped {
-                    r: problem.moment_arms.as_slice(),
-                    band: &self.band,
-                    range: &self.range,
-                    w: &self.w,
-                    hi: &self.hi,
-                    kappa,
-                    with_effort: false,
-                }
-            };
-        }
-        let h0 = self.qp.upper_terms(&capped!(), &mut self.v);
+        let h0 = self
+            .qp
+            .upper_terms(&capped!(self, problem, kappa, false), &mut self.v);
         let t = 'finish: {
             if h0.is_nan() || h0 <= 0.0 {
                 break 'finish None;
@@ -470,7 +456,9 @@ impl FastSolver {
                 break 'finish None;
             }
             // `y` is free again: the answer's own capped terms.
-            let (slope, h0_answer, _) = self.qp.capped_terms(&capped!(), &mut self.y);
+            let (slope, h0_answer, _) = self
+                .qp
+                .capped_terms(&capped!(self, problem, kappa, false), &mut self.y);
             let slope_tol = (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * h);
             let same_u = h0_answer.to_bits() == h0.to_bits()
                 && self
@@ -514,18 +502,7 @@ impl FastSolver {
                     Some(h0) => h0,
                     None => {
                         self.qp
-                            .capped_terms(
-                                &Capped {
-                                    r: problem.moment_arms.as_slice(),
-                                    band: &self.band,
-                                    range: &self.range,
-                                    w: &self.w,
-                                    hi: &self.hi,
-                                    kappa,
-                                    with_effort: false,
-                                },
-                                &mut self.v,
-                            )
+                            .capped_terms(&capped!(self, problem, kappa, false), &mut self.v)
                             .1
                     }
                 };
