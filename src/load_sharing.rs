@@ -283,25 +283,29 @@ impl Problem {
         shape("f_min", self.f_min.shape(), (n_muscle, 1))?;
         shape("f_max", self.f_max.shape(), (n_muscle, 1))?;
         shape("fatigue_rate", self.fatigue_rate.shape(), (n_muscle, 1))?;
+        let (f_min, f_max) = (self.f_min.as_slice(), self.f_max.as_slice());
+        // Fast path, without a branch per value (see `all_finite` and `bounds_hold`); only if
+        // it fails are the culprits searched for, in the order below.
+        if all_finite(self.moment_arms.as_slice())
+            && all_finite(self.tau.as_slice())
+            && all_finite(self.fatigue_rate.as_slice())
+            && bounds_hold(f_min, f_max)
+        {
+            return Ok(());
+        }
         let arrays = [
             ("moment_arms", self.moment_arms.as_slice()),
             ("tau", self.tau.as_slice()),
-            ("f_min", self.f_min.as_slice()),
-            ("f_max", self.f_max.as_slice()),
+            ("f_min", f_min),
+            ("f_max", f_max),
             ("fatigue_rate", self.fatigue_rate.as_slice()),
         ];
-        // Fast path (see `all_finite`); only if it fails is the culprit searched for.
-        if !arrays.iter().all(|(_, v)| all_finite(v)) {
-            for (what, values) in arrays {
-                if let Some((index, &value)) =
-                    values.iter().enumerate().find(|(_, v)| !v.is_finite())
-                {
-                    return Err(LoadSharingError::NotFinite { what, index, value });
-                }
+        for (what, values) in arrays {
+            if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(LoadSharingError::NotFinite { what, index, value });
             }
         }
-        let bounds = self.f_min.as_slice().iter().zip(self.f_max.as_slice());
-        for (i, (&lo, &hi)) in bounds.enumerate() {
+        for (i, (&lo, &hi)) in f_min.iter().zip(f_max).enumerate() {
             if !(lo >= 0.0 && lo <= hi) {
                 return Err(LoadSharingError::Bounds {
                     muscle: i,
@@ -312,6 +316,15 @@ impl Problem {
         }
         Ok(())
     }
+}
+
+/// Whether 0 ≤ F_minᵢ ≤ F_maxᵢ < ∞ for every muscle, that is both bounds finite and ordered (a
+/// NaN fails every comparison): the checks of [`Problem::validate`] on the bounds, ANDed
+/// without a branch per muscle.
+fn bounds_hold(f_min: &[f64], f_max: &[f64]) -> bool {
+    f_min.iter().zip(f_max).fold(true, |ok, (&lo, &hi)| {
+        ok & (lo >= 0.0) & (lo <= hi) & (hi < f64::INFINITY)
+    })
 }
 
 /// Whether every value is finite, or false (then [`Problem::validate`] searches for the
@@ -595,6 +608,29 @@ mod tests {
                     assert_eq!((what, index), ("moment_arms", 17 * 3 + 2));
                 }
                 other => panic!("{bad}: {other:?}"),
+            }
+        }
+    }
+
+    /// The branch-free bounds check holds exactly when both bounds are finite and
+    /// 0 ≤ F_min ≤ F_max, the checks the slow path makes one by one.
+    #[test]
+    fn bounds_hold_is_finite_and_ordered_bounds() {
+        let values = [
+            f64::NAN,
+            f64::NEG_INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            2.5,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        for lo in values {
+            for hi in values {
+                let expected = lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo <= hi;
+                assert_eq!(bounds_hold(&[1.0, lo], &[2.0, hi]), expected, "{lo}, {hi}");
             }
         }
     }
