@@ -265,6 +265,37 @@ impl Problem {
 
     /// Checks shapes against (n_coord, n_muscle), finiteness, and 0 ≤ F_min ≤ F_max.
     pub fn validate(&self, n_coord: usize, n_muscle: usize) -> Result<(), LoadSharingError> {
+        self.validate_shapes(n_coord, n_muscle)?;
+        if all_finite(self.moment_arms.as_slice()) && self.other_values_hold() {
+            return Ok(());
+        }
+        self.find_invalid_value()
+    }
+
+    /// [`Self::validate`] but for the finiteness of R, which the caller checks on a product
+    /// that reads all of R anyway and, if that check fails, calls [`Self::validate`] for the
+    /// error (so the errors, and which one comes first, stay those of [`Self::validate`]).
+    pub(crate) fn validate_but_arm_values(
+        &self,
+        n_coord: usize,
+        n_muscle: usize,
+    ) -> Result<(), LoadSharingError> {
+        self.validate_shapes(n_coord, n_muscle)?;
+        if self.other_values_hold() {
+            return Ok(());
+        }
+        self.find_invalid_value()
+    }
+
+    /// Whether τ and the fatigue rates are finite and the bounds hold, without a branch per
+    /// value (see `all_finite` and `bounds_hold`): the fast path of [`Self::validate`].
+    fn other_values_hold(&self) -> bool {
+        all_finite(self.tau.as_slice())
+            && all_finite(self.fatigue_rate.as_slice())
+            && bounds_hold(self.f_min.as_slice(), self.f_max.as_slice())
+    }
+
+    fn validate_shapes(&self, n_coord: usize, n_muscle: usize) -> Result<(), LoadSharingError> {
         let shape = |what, m: (usize, usize), e: (usize, usize)| {
             if m == e {
                 Ok(())
@@ -282,17 +313,14 @@ impl Problem {
         shape("tau", self.tau.shape(), (n_coord, 1))?;
         shape("f_min", self.f_min.shape(), (n_muscle, 1))?;
         shape("f_max", self.f_max.shape(), (n_muscle, 1))?;
-        shape("fatigue_rate", self.fatigue_rate.shape(), (n_muscle, 1))?;
+        shape("fatigue_rate", self.fatigue_rate.shape(), (n_muscle, 1))
+    }
+
+    /// The first value that fails [`Self::validate`], in its order (finiteness array by array,
+    /// then the bounds muscle by muscle); Ok if there is none (the fast path failed on an
+    /// overflowing sum of finite values).
+    fn find_invalid_value(&self) -> Result<(), LoadSharingError> {
         let (f_min, f_max) = (self.f_min.as_slice(), self.f_max.as_slice());
-        // Fast path, without a branch per value (see `all_finite` and `bounds_hold`); only if
-        // it fails are the culprits searched for, in the order below.
-        if all_finite(self.moment_arms.as_slice())
-            && all_finite(self.tau.as_slice())
-            && all_finite(self.fatigue_rate.as_slice())
-            && bounds_hold(f_min, f_max)
-        {
-            return Ok(());
-        }
         let arrays = [
             ("moment_arms", self.moment_arms.as_slice()),
             ("tau", self.tau.as_slice()),
@@ -331,7 +359,7 @@ fn bounds_hold(f_min: &[f64], f_max: &[f64]) -> bool {
 /// culprit): a NaN or ±∞ makes a sum NaN or infinite, and so does only an overflow of finite
 /// values, which the search then clears. Eight independent partial sums let the compiler
 /// vectorise the loop, and no branch per value is needed.
-fn all_finite(values: &[f64]) -> bool {
+pub(crate) fn all_finite(values: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let (chunks, rest) = values.as_chunks::<8>();
     for chunk in chunks {

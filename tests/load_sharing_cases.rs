@@ -221,6 +221,49 @@ fn the_fatigue_weighted_criterion_recruits_the_fatigue_resistant_fibres_first() 
     );
 }
 
+/// A NaN or ±∞ in R is named as `Problem::validate` names it, before a bad τ, at 6 rows and at
+/// 24 (where min–max checks R's values on τ − R·F_min), in a column with F_min > 0 and in one
+/// with F_min = 0; the previous solution is kept.
+#[test]
+fn bad_moment_arms_are_named_at_both_sizes() {
+    for n_coord in [6, 24] {
+        let (p, f0) = neck_problem(n_coord, Demand::Feasible, 1);
+        let mut ls = LoadSharing::new(n_coord, &f0, Settings::default()).unwrap();
+        *ls.problem_mut() = p.clone();
+        let good = ls.solve().unwrap().clone();
+        for (muscle, zero_f_min, bad_tau) in [(4, false, false), (9, true, false), (4, false, true)]
+        {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                *ls.problem_mut() = p.clone();
+                if zero_f_min {
+                    ls.problem_mut().f_min[muscle] = 0.0;
+                }
+                if bad_tau {
+                    ls.problem_mut().tau[1] = f64::NAN;
+                }
+                ls.problem_mut().moment_arms[(3, muscle)] = bad;
+                match ls.solve() {
+                    Err(LoadSharingError::NotFinite { what, index, .. }) => {
+                        let at = (what, index);
+                        assert_eq!(
+                            at,
+                            ("moment_arms", muscle * n_coord + 3),
+                            "{n_coord}: {bad}"
+                        );
+                    }
+                    other => panic!("{n_coord}: {bad}: {other:?}"),
+                }
+                assert_eq!(ls.solution(), &good);
+            }
+        }
+        // And the same problem, valid again, solves to the same bits (warm: fewer iterations).
+        *ls.problem_mut() = p.clone();
+        let mut again = ls.solve().unwrap().clone();
+        again.iterations = good.iterations;
+        assert_eq!(again, good);
+    }
+}
+
 #[test]
 fn bad_input_is_a_named_error_and_keeps_the_previous_solution() {
     let (p, f0) = neck_problem(6, Demand::Feasible, 1);

@@ -56,8 +56,8 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
 use super::{
-    Criterion, LoadSharingError, Problem, Settings, Solution, criterion_weights, force_reference,
-    max_effort, objective,
+    Criterion, LoadSharingError, Problem, Settings, Solution, all_finite, criterion_weights,
+    force_reference, max_effort, objective,
 };
 
 /// Tolerance on φ'(t), relative to the marginal cost of effort 1/ε (1).
@@ -126,6 +126,17 @@ struct EffortPoint {
     effort: f64,
 }
 
+/// Whether R's values are finite, or false (then [`Problem::validate`] decides), from the
+/// shifted torque τ' = τ − Σᵢ Rᵢ·F_minᵢ of finite τ and F_min: a column with F_minᵢ > 0 and a
+/// NaN or ±∞ makes τ' NaN or infinite (and so does only an overflow of finite values), and the
+/// columns with F_minᵢ = 0, which τ' skips, are checked here.
+fn arms_finite(r: &[f64], f_min: &[f64], tau_shift: &[f64]) -> bool {
+    all_finite(tau_shift)
+        && r.chunks_exact(tau_shift.len())
+            .zip(f_min)
+            .all(|(col, &lo)| lo != 0.0 || all_finite(col))
+}
+
 /// Whether t sits at a bound of [0, 1] that φ'(t) = `slope` pushes against: the optimal level.
 fn pushed_to_bound(t: f64, slope: f64) -> bool {
     (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0)
@@ -185,8 +196,15 @@ impl FastSolver {
 
     /// Solves `problem` into `out`; allocates nothing. On error `out` is left untouched.
     pub fn solve(&mut self, problem: &Problem, out: &mut Solution) -> Result<(), LoadSharingError> {
-        problem.validate(self.n_c, self.n_m)?;
         let s = self.settings;
+        // Min–max checks R's values on τ − R·F_min, which reads R anyway (`solve_min_max`),
+        // where its columns are long: at 6 rows the pass over the muscles costs more than the
+        // sum over R it saves (0.2 k instructions more per step, measured).
+        if self.defers_arm_check() {
+            problem.validate_but_arm_values(self.n_c, self.n_m)?;
+        } else {
+            problem.validate(self.n_c, self.n_m)?;
+        }
         // New data: no factor of M from the last problem may be reused.
         self.qp.begin_problem();
         if self.n_c > UNROLLED_ROWS {
@@ -259,6 +277,12 @@ impl FastSolver {
         );
         out.iterations = iterations;
         Ok(())
+    }
+
+    /// Whether [`Self::solve`] leaves R's finiteness to [`arms_finite`] (min–max, more rows
+    /// than the unrolled sizes).
+    fn defers_arm_check(&self) -> bool {
+        self.settings.criterion == Criterion::MinMaxEffort && self.n_c > UNROLLED_ROWS
     }
 
     /// Solves the shifted box QP with caps t·ΔF and evaluates φ'(t), φ''(t).
@@ -394,6 +418,12 @@ impl FastSolver {
             f_min,
             &mut self.tau_shift,
         );
+        if self.defers_arm_check()
+            && !arms_finite(problem.moment_arms.as_slice(), f_min, &self.tau_shift)
+        {
+            // The error `Problem::validate` names; Ok if finite values only overflowed.
+            problem.validate(self.n_c, self.n_m)?;
+        }
         let f_max = problem.f_max.as_slice();
         for ((dr, &hi), &lo) in self.range.iter_mut().zip(f_max).zip(f_min) {
             *dr = hi - lo;
