@@ -265,6 +265,37 @@ impl Problem {
 
     /// Checks shapes against (n_coord, n_muscle), finiteness, and 0 ≤ F_min ≤ F_max.
     pub fn validate(&self, n_coord: usize, n_muscle: usize) -> Result<(), LoadSharingError> {
+        self.validate_shapes(n_coord, n_muscle)?;
+        if all_finite(self.moment_arms.as_slice()) && self.other_values_hold() {
+            return Ok(());
+        }
+        self.find_invalid_value()
+    }
+
+    /// [`Self::validate`] but for the finiteness of R, which the caller checks on a product
+    /// that reads all of R anyway and, if that check fails, calls [`Self::validate`] for the
+    /// error (so the errors, and which one comes first, stay those of [`Self::validate`]).
+    pub(crate) fn validate_but_arm_values(
+        &self,
+        n_coord: usize,
+        n_muscle: usize,
+    ) -> Result<(), LoadSharingError> {
+        self.validate_shapes(n_coord, n_muscle)?;
+        if self.other_values_hold() {
+            return Ok(());
+        }
+        self.find_invalid_value()
+    }
+
+    /// Whether τ and the fatigue rates are finite and the bounds hold, without a branch per
+    /// value (see `all_finite` and `bounds_hold`): the fast path of [`Self::validate`].
+    fn other_values_hold(&self) -> bool {
+        all_finite(self.tau.as_slice())
+            && all_finite(self.fatigue_rate.as_slice())
+            && bounds_hold(self.f_min.as_slice(), self.f_max.as_slice())
+    }
+
+    fn validate_shapes(&self, n_coord: usize, n_muscle: usize) -> Result<(), LoadSharingError> {
         let shape = |what, m: (usize, usize), e: (usize, usize)| {
             if m == e {
                 Ok(())
@@ -282,26 +313,27 @@ impl Problem {
         shape("tau", self.tau.shape(), (n_coord, 1))?;
         shape("f_min", self.f_min.shape(), (n_muscle, 1))?;
         shape("f_max", self.f_max.shape(), (n_muscle, 1))?;
-        shape("fatigue_rate", self.fatigue_rate.shape(), (n_muscle, 1))?;
+        shape("fatigue_rate", self.fatigue_rate.shape(), (n_muscle, 1))
+    }
+
+    /// The first value that fails [`Self::validate`], in its order (finiteness array by array,
+    /// then the bounds muscle by muscle); Ok if there is none (the fast path failed on an
+    /// overflowing sum of finite values).
+    fn find_invalid_value(&self) -> Result<(), LoadSharingError> {
+        let (f_min, f_max) = (self.f_min.as_slice(), self.f_max.as_slice());
         let arrays = [
             ("moment_arms", self.moment_arms.as_slice()),
             ("tau", self.tau.as_slice()),
-            ("f_min", self.f_min.as_slice()),
-            ("f_max", self.f_max.as_slice()),
+            ("f_min", f_min),
+            ("f_max", f_max),
             ("fatigue_rate", self.fatigue_rate.as_slice()),
         ];
-        // Fast path (see `all_finite`); only if it fails is the culprit searched for.
-        if !arrays.iter().all(|(_, v)| all_finite(v)) {
-            for (what, values) in arrays {
-                if let Some((index, &value)) =
-                    values.iter().enumerate().find(|(_, v)| !v.is_finite())
-                {
-                    return Err(LoadSharingError::NotFinite { what, index, value });
-                }
+        for (what, values) in arrays {
+            if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(LoadSharingError::NotFinite { what, index, value });
             }
         }
-        let bounds = self.f_min.as_slice().iter().zip(self.f_max.as_slice());
-        for (i, (&lo, &hi)) in bounds.enumerate() {
+        for (i, (&lo, &hi)) in f_min.iter().zip(f_max).enumerate() {
             if !(lo >= 0.0 && lo <= hi) {
                 return Err(LoadSharingError::Bounds {
                     muscle: i,
@@ -314,11 +346,20 @@ impl Problem {
     }
 }
 
+/// Whether 0 ≤ F_minᵢ ≤ F_maxᵢ < ∞ for every muscle, that is both bounds finite and ordered (a
+/// NaN fails every comparison): the checks of [`Problem::validate`] on the bounds, ANDed
+/// without a branch per muscle.
+fn bounds_hold(f_min: &[f64], f_max: &[f64]) -> bool {
+    f_min.iter().zip(f_max).fold(true, |ok, (&lo, &hi)| {
+        ok & (lo >= 0.0) & (lo <= hi) & (hi < f64::INFINITY)
+    })
+}
+
 /// Whether every value is finite, or false (then [`Problem::validate`] searches for the
 /// culprit): a NaN or ±∞ makes a sum NaN or infinite, and so does only an overflow of finite
 /// values, which the search then clears. Eight independent partial sums let the compiler
 /// vectorise the loop, and no branch per value is needed.
-fn all_finite(values: &[f64]) -> bool {
+pub(crate) fn all_finite(values: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let (chunks, rest) = values.as_chunks::<8>();
     for chunk in chunks {
@@ -595,6 +636,29 @@ mod tests {
                     assert_eq!((what, index), ("moment_arms", 17 * 3 + 2));
                 }
                 other => panic!("{bad}: {other:?}"),
+            }
+        }
+    }
+
+    /// The branch-free bounds check holds exactly when both bounds are finite and
+    /// 0 ≤ F_min ≤ F_max, the checks the slow path makes one by one.
+    #[test]
+    fn bounds_hold_is_finite_and_ordered_bounds() {
+        let values = [
+            f64::NAN,
+            f64::NEG_INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            2.5,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        for lo in values {
+            for hi in values {
+                let expected = lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo <= hi;
+                assert_eq!(bounds_hold(&[1.0, lo], &[2.0, hi]), expected, "{lo}, {hi}");
             }
         }
     }

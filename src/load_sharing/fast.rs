@@ -35,13 +35,29 @@ macro_rules! min_max_data {
     };
 }
 
+/// The capped terms' inputs at the current caps `hi`, borrowing the solver's fields one by one
+/// as [`min_max_data!`] does (so that `qp`, `v` and `y` stay free to borrow mutably).
+macro_rules! capped {
+    ($s:ident, $problem:expr, $kappa:expr, $with_effort:expr) => {
+        Capped {
+            r: $problem.moment_arms.as_slice(),
+            band: &$s.band,
+            range: &$s.range,
+            w: &$s.w,
+            hi: &$s.hi,
+            kappa: $kappa,
+            with_effort: $with_effort,
+        }
+    };
+}
+
 /// xᵀy.
 fn dot(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
 use super::{
-    Criterion, LoadSharingError, Problem, Settings, Solution, criterion_weights, force_reference,
-    max_effort, objective,
+    Criterion, LoadSharingError, Problem, Settings, Solution, all_finite, criterion_weights,
+    force_reference, max_effort, objective,
 };
 
 /// Tolerance on φ'(t), relative to the marginal cost of effort 1/ε (1).
@@ -110,6 +126,17 @@ struct EffortPoint {
     effort: f64,
 }
 
+/// Whether R's values are finite, or false (then [`Problem::validate`] decides), from the
+/// shifted torque τ' = τ − Σᵢ Rᵢ·F_minᵢ of finite τ and F_min: a column with F_minᵢ > 0 and a
+/// NaN or ±∞ makes τ' NaN or infinite (and so does only an overflow of finite values), and the
+/// columns with F_minᵢ = 0, which τ' skips, are checked here.
+fn arms_finite(r: &[f64], f_min: &[f64], tau_shift: &[f64]) -> bool {
+    all_finite(tau_shift)
+        && r.chunks_exact(tau_shift.len())
+            .zip(f_min)
+            .all(|(col, &lo)| lo != 0.0 || all_finite(col))
+}
+
 /// Whether t sits at a bound of [0, 1] that φ'(t) = `slope` pushes against: the optimal level.
 fn pushed_to_bound(t: f64, slope: f64) -> bool {
     (slope > 0.0 && t <= 0.0) || (slope < 0.0 && t >= 1.0)
@@ -169,8 +196,15 @@ impl FastSolver {
 
     /// Solves `problem` into `out`; allocates nothing. On error `out` is left untouched.
     pub fn solve(&mut self, problem: &Problem, out: &mut Solution) -> Result<(), LoadSharingError> {
-        problem.validate(self.n_c, self.n_m)?;
         let s = self.settings;
+        // Min–max checks R's values on τ − R·F_min, which reads R anyway (`solve_min_max`),
+        // where its columns are long: at 6 rows the pass over the muscles costs more than the
+        // sum over R it saves (0.2 k instructions more per step, measured).
+        if self.defers_arm_check() {
+            problem.validate_but_arm_values(self.n_c, self.n_m)?;
+        } else {
+            problem.validate(self.n_c, self.n_m)?;
+        }
         // New data: no factor of M from the last problem may be reused.
         self.qp.begin_problem();
         if self.n_c > UNROLLED_ROWS {
@@ -245,6 +279,12 @@ impl FastSolver {
         Ok(())
     }
 
+    /// Whether [`Self::solve`] leaves R's finiteness to [`arms_finite`] (min–max, more rows
+    /// than the unrolled sizes).
+    fn defers_arm_check(&self) -> bool {
+        self.settings.criterion == Criterion::MinMaxEffort && self.n_c > UNROLLED_ROWS
+    }
+
     /// Solves the shifted box QP with caps t·ΔF and evaluates φ'(t), φ''(t).
     fn evaluate_effort(
         &mut self,
@@ -276,18 +316,9 @@ impl FastSolver {
         self.t_evaluated = Some(t);
         // φ'(t) = 1/ε − Σ_U μᵢ ΔFᵢ and φ''(t) = Σ_U wᵢ ΔFᵢ² + vᵀ M⁻¹ v on this active set.
         let kappa = 1.0 / self.settings.min_max_regularization;
-        let (slope, mut curvature, effort) = self.qp.capped_terms(
-            &Capped {
-                r: problem.moment_arms.as_slice(),
-                band: &self.band,
-                range: &self.range,
-                w: &self.w,
-                hi: &self.hi,
-                kappa,
-                with_effort: true,
-            },
-            &mut self.v,
-        );
+        let (slope, mut curvature, effort) = self
+            .qp
+            .capped_terms(&capped!(self, problem, kappa, true), &mut self.v);
         // At a bound that φ' pushes against the search stops here and needs no curvature.
         if pushed_to_bound(t, slope) {
             curvature = f64::NAN;
@@ -337,18 +368,9 @@ impl FastSolver {
             };
             let step = if stepped { Some(&self.step[..]) } else { None };
             let g_norm = self.qp.evaluate_at(&data, step);
-            let (slope, h0, _) = self.qp.capped_terms(
-                &Capped {
-                    r: problem.moment_arms.as_slice(),
-                    band: &self.band,
-                    range: &self.range,
-                    w: &self.w,
-                    hi: &self.hi,
-                    kappa,
-                    with_effort: false,
-                },
-                &mut self.v,
-            );
+            let (slope, h0, _) = self
+                .qp
+                .capped_terms(&capped!(self, problem, kappa, false), &mut self.v);
             if !self.qp.factor(&data) {
                 return None;
             }
@@ -396,6 +418,12 @@ impl FastSolver {
             f_min,
             &mut self.tau_shift,
         );
+        if self.defers_arm_check()
+            && !arms_finite(problem.moment_arms.as_slice(), f_min, &self.tau_shift)
+        {
+            // The error `Problem::validate` names; Ok if finite values only overflowed.
+            problem.validate(self.n_c, self.n_m)?;
+        }
         let f_max = problem.f_max.as_slice();
         for ((dr, &hi), &lo) in self.range.iter_mut().zip(f_max).zip(f_min) {
             *dr = hi - lo;
@@ -428,21 +456,9 @@ impl FastSolver {
         }
         let kappa = 1.0 / self.settings.min_max_regularization;
         self.lambda_start.copy_from_slice(self.qp.lambda());
-        // Field by field, as `min_max_data!`, so that `v` and `y` stay free to borrow mutably.
-        macro_rules! capped {
-            () => {
-                Capped {
-                    r: problem.moment_arms.as_slice(),
-                    band: &self.band,
-                    range: &self.range,
-                    w: &self.w,
-                    hi: &self.hi,
-                    kappa,
-                    with_effort: false,
-                }
-            };
-        }
-        let h0 = self.qp.upper_terms(&capped!(), &mut self.v);
+        let h0 = self
+            .qp
+            .upper_terms(&capped!(self, problem, kappa, false), &mut self.v);
         let t = 'finish: {
             if h0.is_nan() || h0 <= 0.0 {
                 break 'finish None;
@@ -470,7 +486,9 @@ impl FastSolver {
                 break 'finish None;
             }
             // `y` is free again: the answer's own capped terms.
-            let (slope, h0_answer, _) = self.qp.capped_terms(&capped!(), &mut self.y);
+            let (slope, h0_answer, _) = self
+                .qp
+                .capped_terms(&capped!(self, problem, kappa, false), &mut self.y);
             let slope_tol = (EFFORT_SLOPE_TOLERANCE * kappa).max(EFFORT_RESOLUTION * h);
             let same_u = h0_answer.to_bits() == h0.to_bits()
                 && self
@@ -514,18 +532,7 @@ impl FastSolver {
                     Some(h0) => h0,
                     None => {
                         self.qp
-                            .capped_terms(
-                                &Capped {
-                                    r: problem.moment_arms.as_slice(),
-                                    band: &self.band,
-                                    range: &self.range,
-                                    w: &self.w,
-                                    hi: &self.hi,
-                                    kappa,
-                                    with_effort: false,
-                                },
-                                &mut self.v,
-                            )
+                            .capped_terms(&capped!(self, problem, kappa, false), &mut self.v)
                             .1
                     }
                 };
