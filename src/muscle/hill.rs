@@ -285,8 +285,8 @@ impl HillMuscle {
 /// stay in registers and on the stack.
 const BLOCK: usize = 8;
 
-/// [`compute_bounds`] in passes over blocks of [`BLOCK`] muscles (the muscles left over one at
-/// a time): the fibre states, the curves' exponents and logarithm arguments, every exponential
+/// [`compute_bounds`] in passes over blocks of eight muscles (`BLOCK`; the muscles left over
+/// one at a time): the fibre states, the curves' exponents and logarithm arguments, every exponential
 /// (four per muscle) and logarithm, then the curves and the bounds. Each pass goes lane by lane
 /// over the block with no branch and a length fixed at compile time, which the compiler
 /// vectorises ([`super::elementary`]); a block's values never leave the stack, where passes over
