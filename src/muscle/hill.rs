@@ -286,8 +286,8 @@ impl HillMuscle {
 const BLOCK: usize = 8;
 
 /// [`compute_bounds`] in passes over blocks of eight muscles (`BLOCK`; the muscles left over
-/// one at a time): the fibre states, the curves' exponents and logarithm arguments, every exponential
-/// (four per muscle) and logarithm, then the curves and the bounds. Each pass goes lane by lane
+/// one at a time): the fibre states, the curves' exponents and logarithm arguments, every
+/// exponential (four per muscle) and logarithm, then the curves and the bounds. Each pass goes lane by lane
 /// over the block with no branch and a length fixed at compile time, which the compiler
 /// vectorises ([`super::elementary`]); a block's values never leave the stack, where passes over
 /// all muscles stored and re-read 13 values per muscle in buffers that the rest of the step had
