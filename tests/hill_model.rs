@@ -205,12 +205,13 @@ proptest! {
     #[test]
     fn bounds_in_passes_are_the_per_muscle_bounds_bit_for_bit(
         states in prop::collection::vec(
-            (30.0..900.0f64, 0.02..0.15f64, 0.0..0.3f64, 0.0..0.4f64, 0.1..1.7f64, -1.2..1.2f64, 0.0..=1.0f64),
+            (30.0..900.0f64, 0.02..0.15f64, 0.0..0.3f64, 0.0..0.4f64, -0.6..1.7f64, -1.2..1.2f64, 0.0..=1.0f64),
             1..12,
         ),
     ) {
-        // Muscles of different sizes and pennation at lengths across the curves' range, shortening
-        // fast (f_V floored at 0) to lengthening, fresh to exhausted.
+        // Muscles of different sizes and pennation at lengths across the curves' range and
+        // shorter than the tendon (slack: the blocks' branch-free select), shortening fast (f_V
+        // floored at 0) to lengthening, fresh to exhausted.
         let ms: Vec<Muscle> = states
             .iter()
             .map(|&(f0, l_opt, alpha, a_min, ..)| muscle(f0, l_opt, 0.1, alpha, a_min))
