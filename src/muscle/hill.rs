@@ -287,13 +287,13 @@ const BLOCK: usize = 8;
 
 /// [`compute_bounds`] in passes over blocks of eight muscles (`BLOCK`; the muscles left over
 /// one at a time): the fibre states, the curves' exponents and logarithm arguments, every
-/// exponential (four per muscle) and logarithm, then the curves and the bounds. Each pass goes lane by lane
-/// over the block with no branch and a length fixed at compile time, which the compiler
-/// vectorises ([`super::elementary`]); a block's values never leave the stack, where passes over
-/// all muscles stored and re-read 13 values per muscle in buffers that the rest of the step had
-/// evicted from the cache. The same arithmetic per muscle as [`HillMuscle::bounds`], so the
-/// same bits, and the same first error (the blocks before it are written). Allocates only when
-/// it fails.
+/// exponential (four per muscle) and logarithm, then the curves and the bounds. Each pass goes
+/// lane by lane over the block with no branch and a length fixed at compile time, which the
+/// compiler vectorises ([`super::elementary`]); a block's values never leave the stack, where
+/// passes over all muscles stored and re-read 13 values per muscle in buffers that the rest of
+/// the step had evicted from the cache. The same arithmetic per muscle as
+/// [`HillMuscle::bounds`], so the same bits, and the same first error (the blocks before it are
+/// written). Allocates only when it fails.
 pub fn compute_bounds_in_passes(
     muscles: &[HillMuscle],
     l_mt: &[f64],
