@@ -88,11 +88,11 @@ impl FixedStepFatigue {
         target: f64,
     ) -> Result<(f64, f64), FatigueError> {
         check_target(target)?;
+        if let Tables::Whole(t) = &self.tables {
+            return Ok(step_whole(t, values, target));
+        }
         let a = Compartments::from_trusted_values(values[0], values[1], values[2]);
         let b = Compartments::from_trusted_values(values[3], values[4], values[5]);
-        if let Tables::Whole(t) = &self.tables {
-            return Ok(step_whole(t, values, a, b, target));
-        }
         let (a, b) = match self.step_groups(a, b, target) {
             Some(ab) => ab,
             None => {
@@ -133,17 +133,9 @@ impl FixedStepFatigue {
             return Ok(());
         };
         for (m, ((v, &target), (a, f))) in muscles {
-            // `step_values` with these tables. Group B is not stepped: its values are written
-            // back only when `from_trusted_values` would change them (three stores less).
+            // `step_values` with these tables.
             check_target(target).map_err(|e| (m, e))?;
-            let ga = Compartments::from_trusted_values(v[0], v[1], v[2]);
-            let [a0, a1, a2] = step_xia_fixed(t, ga, target).values();
-            [v[0], v[1], v[2]] = [a0, a1, a2];
-            let b = [v[3], v[4], v[5]];
-            if Compartments::drifted(b) {
-                [v[3], v[4], v[5]] = close_sum(b);
-            }
-            (*a, *f) = (a0, a2);
+            (*a, *f) = step_whole(t, v, target);
         }
         Ok(())
     }
@@ -183,21 +175,25 @@ impl FixedStepFatigue {
     }
 }
 
-/// A step of [`Tables::Whole`] from the groups `a` and `b` read from `values` (with `target`
-/// checked), written back into `values`; the muscle's active and fatigued fractions after it.
-/// Group B is not stepped, and with φ = 1 the muscle's fractions are group A's (as
-/// [`MuscleFatigue::active`] and [`MuscleFatigue::fatigued`] take them).
+/// A step of [`Tables::Whole`] on a muscle's `values` (trusted, with `target` checked), in
+/// place, as `from_trusted_values`, the step and `values()` would give; the muscle's active and
+/// fatigued fractions after it. Group B is not stepped, and with φ = 1 the muscle's fractions
+/// are group A's (as [`MuscleFatigue::active`] and [`MuscleFatigue::fatigued`] take them).
 #[inline]
 fn step_whole(
     t: &XiaFixedStep,
     values: &mut [f64; MuscleFatigue::N_VALUES],
-    a: Compartments,
-    b: Compartments,
     target: f64,
 ) -> (f64, f64) {
+    let a = Compartments::from_trusted_values(values[0], values[1], values[2]);
     let [a0, a1, a2] = step_xia_fixed(t, a, target).values();
-    let [b0, b1, b2] = b.values();
-    *values = [a0, a1, a2, b0, b1, b2];
+    [values[0], values[1], values[2]] = [a0, a1, a2];
+    // Group B is not stepped: its values are written back only when `from_trusted_values`
+    // would change them (three stores less).
+    let b = [values[3], values[4], values[5]];
+    if Compartments::drifted(b) {
+        [values[3], values[4], values[5]] = close_sum(b);
+    }
     (a0, a2)
 }
 
